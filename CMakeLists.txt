@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.25)
+project(vlmfig VERSION 0.1.0 LANGUAGES CXX Fortran)
+
+# One build for everything; ctest is the single test entry.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(VLMFIG_WERROR "Treat C++ warnings as errors (CI turns this on)" OFF)
+option(VLMFIG_SANITIZE "Build C++ and Fortran with address,undefined sanitizers" OFF)
+option(VLMFIG_BUILD_TESTS "Build the GoogleTest harness" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+if(VLMFIG_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+enable_testing()
+
+add_subdirectory(legacy_fortran)
+add_subdirectory(modern)
+if(VLMFIG_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

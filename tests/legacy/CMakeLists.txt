@@ -1,0 +1,31 @@
+# Tests of the Fortran port (issue 2): the listed case under the checking
+# build, namelist build == listed build to the bit, sanity trends, limits.
+add_executable(legacy_port_test legacy_port_test.cpp)
+target_link_libraries(legacy_port_test PRIVATE GTest::gtest_main)
+target_compile_options(legacy_port_test PRIVATE -Wall -Wextra -Wpedantic
+  $<$<BOOL:${VLMFIG_WERROR}>:-Werror>)
+target_compile_definitions(legacy_port_test PRIVATE
+  VLMFIG_LEGACY_LISTED="$<TARGET_FILE:vlmfig-legacy-listed>"
+  VLMFIG_LEGACY="$<TARGET_FILE:vlmfig-legacy>"
+  VLMFIG_LEGACY_LISTED_CHECK="$<TARGET_FILE:vlmfig-legacy-listed-check>"
+  VLMFIG_LEGACY_CHECK="$<TARGET_FILE:vlmfig-legacy-check>"
+  VLMFIG_LEGACY_ALT_WI="$<TARGET_FILE:vlmfig-legacy-alt-wi-node-i>"
+  VLMFIG_LEGACY_ALT_VEC2R="$<TARGET_FILE:vlmfig-legacy-alt-vec2r-ii>"
+  VLMFIG_LEGACY_ALT_FOUND="$<TARGET_FILE:vlmfig-legacy-alt-found-dabs>"
+  VLMFIG_LEGACY_CASES="${CMAKE_CURRENT_SOURCE_DIR}/cases")
+add_dependencies(legacy_port_test vlmfig-legacy-listed vlmfig-legacy
+  vlmfig-legacy-listed-check vlmfig-legacy-check vlmfig-legacy-alt-wi-node-i
+  vlmfig-legacy-alt-vec2r-ii vlmfig-legacy-alt-found-dabs)
+gtest_discover_tests(legacy_port_test
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  PROPERTIES LABELS legacy)
+
+add_executable(leqt1f_shim_check leqt1f_shim_check.f ${CMAKE_CURRENT_SOURCE_DIR}/../../legacy_fortran/leqt1f_lapack.f)
+set_target_properties(leqt1f_shim_check PROPERTIES LINKER_LANGUAGE Fortran
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+target_compile_options(leqt1f_shim_check PRIVATE -Wall ${VLMFIG_FORTRAN_CHECK})
+find_package(LAPACK REQUIRED)
+target_link_libraries(leqt1f_shim_check PRIVATE ${LAPACK_LIBRARIES})
+add_dependencies(legacy_port_test leqt1f_shim_check)
+target_compile_definitions(legacy_port_test PRIVATE
+  VLMFIG_LEQT1F_CHECK="$<TARGET_FILE:leqt1f_shim_check>")

@@ -1,0 +1,44 @@
+C     DRIVER FOR THE LEQT1F SHIM (LEGACY_FORTRAN/LEQT1F_LAPACK.F).
+C     ARGUMENT 'REGULAR': SOLVES A 3 X 3 SYSTEM WITH TWO RIGHT-HAND
+C     SIDES BUILT AS B = A*X FROM A KNOWN X, IN ARRAYS WITH IA = 5 > N
+C     (AS TOO.FOR CALLS IT WITH IA = 100), AND PRINTS MAX |X - X0|.
+C     ARGUMENT 'SINGULAR': A RANK-2 MATRIX; THE SHIM MUST STOP WITH A
+C     MESSAGE AND EXIT CODE 3.
+      PROGRAM LQCHK
+      IMPLICIT DOUBLE PRECISION (A-H,O-Z)
+      DIMENSION A(5,3),B(5,2),X0(3,2),WK(5)
+      CHARACTER*16 MODE
+      CALL GET_COMMAND_ARGUMENT(1,MODE)
+      DATA X0/1.0D0,-2.0D0,0.5D0,3.0D0,0.25D0,-1.0D0/
+      A=0.0D0
+      A(1,1)=4.0D0
+      A(1,2)=-2.0D0
+      A(1,3)=1.0D0
+      A(2,1)=-2.0D0
+      A(2,2)=4.0D0
+      A(2,3)=-2.0D0
+      A(3,1)=1.0D0
+      A(3,2)=-2.0D0
+      A(3,3)=4.0D0
+      IF (MODE .EQ. 'SINGULAR') THEN
+        A(3,1)=A(1,1)+A(2,1)
+        A(3,2)=A(1,2)+A(2,2)
+        A(3,3)=A(1,3)+A(2,3)
+      END IF
+      B=0.0D0
+      DO 20 J=1,2
+      DO 10 I=1,3
+      B(I,J)=A(I,1)*X0(1,J)+A(I,2)*X0(2,J)+A(I,3)*X0(3,J)
+   10 CONTINUE
+   20 CONTINUE
+      IER=-1
+      CALL LEQT1F(A,2,3,5,B,0,WK,IER)
+      ERR=0.0D0
+      DO 40 J=1,2
+      DO 30 I=1,3
+      ERR=MAX(ERR,DABS(B(I,J)-X0(I,J)))
+   30 CONTINUE
+   40 CONTINUE
+      WRITE(6,'(A,I0)') 'ier=',IER
+      WRITE(6,'(A,ES25.17E3)') 'max_error=',ERR
+      END

@@ -1,0 +1,87 @@
+// analysis.hpp - analyze(Case) -> Result: the one orchestrator.
+//
+// Data flow: case -> planform -> lattice (with flaps) -> wake -> influence
+// -> solve -> loads (potential, suction analogy) -> result, iterated over
+// the wake as TOO.FOR's main loop does (phase 1: assemble and solve; phase
+// 2: wake velocities, relaxation, convergence test).
+//
+// Result axes and references: body axes (x aft from the apex along the root
+// chord, y starboard, z up); coefficients on the planform area S; CM
+// positive nose-up, on Result::reference_chord about x = Result::moment_x;
+// geometry in the case's length unit; angles in degrees.
+#pragma once
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "vlmfig/case.hpp"
+#include "vlmfig/lattice.hpp"
+#include "vlmfig/loads.hpp"
+#include "vlmfig/planform.hpp"
+#include "vlmfig/wake.hpp"
+
+namespace vlmfig {
+
+class AnalysisError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct GeometrySummary {
+  double span = 0.0;
+  double area = 0.0;
+  double aspect_ratio = 0.0;
+  double mean_chord = 0.0;  // S / b
+};
+
+struct Derivatives {
+  std::optional<double> dCL_dalpha_per_deg;
+  std::optional<double> dCM_dalpha_per_deg;
+  std::vector<double> dCL_ddelta_per_deg;  // one per flap
+  std::vector<double> dCM_ddelta_per_deg;
+};
+
+struct PointResult {
+  OperatingPoint point;
+  Loads loads;
+  WakeConvergence wake;
+  std::optional<Derivatives> derivatives;
+};
+
+struct Result {
+  Variant variant = Variant::legacy;
+  std::string solver = "modern";
+  GeometrySummary geometry;
+  double reference_area = 0.0;   // = geometry.area
+  double reference_chord = 1.0;  // CBAR, case units
+  double moment_x = 0.0;         // CMOM, case units
+  std::vector<PointResult> points;
+};
+
+// Everything computed for one operating point (for tests and diagnostics).
+struct PointSolution {
+  PlanformGeometry planform;  // root chords
+  Lattice lattice;            // root chords, deflected
+  Wake wake;                  // final wake geometry
+  Eigen::VectorXd gamma;      // circulation, flat index k + nchord*i
+  Loads loads;
+  WakeConvergence wake_record;
+  double rcond = 0.0;         // of the last factorisation
+};
+
+// Factorisations that can be reused between operating points. With a flat
+// wake in free air (and no alpha-dependent wake closure) the influence
+// matrix does not depend on alpha, so an alpha sweep, and the alpha
+// derivative, factor once per flap setting and solve several right-hand
+// sides against it.
+class FactorizationCache;
+
+// Throws AnalysisError on invalid input or numerical failure.
+PointSolution solve_point(const Case& c, const OperatingPoint& op);
+PointSolution solve_point(const Case& c, const OperatingPoint& op, FactorizationCache* cache);
+Result analyze(const Case& c);
+GeometrySummary geometry_summary(const Case& c);
+
+}  // namespace vlmfig

@@ -1,0 +1,107 @@
+// case.hpp - the typed, validated input of one analysis.
+//
+// Lengths are in the user's unit (root chord defaults to 1); angles carry
+// their unit in the name. Axes: x aft along the root chord from the apex,
+// y starboard, z up.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vlmfig/model.hpp"
+
+namespace vlmfig {
+
+enum class Spacing { uniform, cosine };
+enum class WakeModel { flat, relaxed };
+enum class FlapEdge { trailing, leading };
+
+struct Planform {
+  double root_chord = 1.0;
+  // Leading-edge sweep Lambda from the y axis, root segment first (<= 10).
+  std::vector<double> leading_edge_sweep_deg{70.0};
+  // Spanwise stations of the LE cranks (size = sweeps - 1).
+  std::vector<double> leading_edge_crank_y;
+  // Trailing-edge sweep (positive: TE moves aft outboard), root first.
+  std::vector<double> trailing_edge_sweep_deg{0.0};
+  std::vector<double> trailing_edge_crank_y;
+  double tip_chord = 0.0;
+  // x of the tip trailing edge behind the root trailing edge (the listing's
+  // CN). Derived from the trailing-edge polyline when absent.
+  std::optional<double> notch_chord;
+  double dihedral_deg = 0.0;
+};
+
+struct Flap {
+  FlapEdge edge = FlapEdge::trailing;
+  // Hinge line, inboard point first: {{x1, y1}, {x2, y2}} (half span, y >= 0).
+  std::array<std::array<double, 2>, 2> hinge{};
+  // Deflection(s), positive trailing-edge down / leading-edge down.
+  std::vector<double> deflection_deg{0.0};
+};
+
+struct LatticeOptions {
+  int chordwise = 5;  // NCHORD
+  int spanwise = 4;   // NSPAN (per half span)
+  Spacing spacing = Spacing::uniform;
+};
+
+struct WakeOptions {
+  WakeModel model = WakeModel::relaxed;
+  int nodes = 10;             // NWAKE (the line has NWAKE+1 nodes)
+  double node_spacing = 0.2;  // WAKDEL, root chords
+  double tolerance_deg = 0.01;
+  int max_iterations = 10;  // solves; legacy truncates at NCOUNT = 2*max
+};
+
+struct FlightOptions {
+  std::vector<double> alpha_deg{24.0};
+  std::vector<double> height_over_span;  // empty: free air
+};
+
+struct ReferenceOptions {
+  double moment_x = 0.0;        // CMOM, x of the moment reference point
+  std::optional<double> chord;  // CBAR; default root chord
+};
+
+struct DerivativeOptions {
+  bool alpha = false;
+  double alpha_step_deg = 0.5;
+  bool flaps = false;
+  double flap_step_deg = 0.5;
+};
+
+struct Case {
+  std::string title;
+  Planform planform;
+  std::vector<Flap> flaps;
+  LatticeOptions lattice;
+  WakeOptions wake;
+  FlightOptions flight;
+  ReferenceOptions reference;
+  DerivativeOptions derivatives;
+  Model model;
+};
+
+// One operating point of a sweep.
+struct OperatingPoint {
+  double alpha_deg = 0.0;
+  std::optional<double> height_over_span;
+  std::vector<double> flap_deflections_deg;  // one per Case::flaps entry
+};
+
+struct ValidationIssue {
+  std::string key;  // dotted TOML key, e.g. "lattice.chordwise"
+  std::string message;
+};
+
+// All problems of a case, each naming its key. Empty = valid.
+std::vector<ValidationIssue> validate(const Case& c);
+
+// Cartesian product of the sweeps: flap deflections (outermost, first flap
+// slowest), then height_over_span, then alpha_deg (innermost).
+std::vector<OperatingPoint> operating_points(const Case& c);
+
+}  // namespace vlmfig

@@ -1,0 +1,60 @@
+// influence.hpp - influence-matrix assembly per trailing line; right-hand
+// sides; induced velocities at the wake stations.
+//
+// Source: BIOTVEC, BIGSUB (NEVEN = 1 and 2), CNDNS4, CNDNS2 and the main
+// program's B(I)=UINF*DSIN(ALPHA-DELTS(I))*DCOS(DI), NASA CR-185572 App. B.
+//
+// Horseshoe (K, I) = bound vortex left(K,I) -> right(K,I), a left leg from
+// the wake end up the strip's left line to left(K,I), and a right leg from
+// right(K,I) down the right line to the wake end. All horseshoes of a strip
+// share the downstream part of their legs, so velocities are computed once
+// per line segment and accumulated as suffix sums; the wing part (bound
+// vortices and legs up to the trailing edge) is computed once and kept
+// across wake iterations.
+//
+// Matrix entry (row = control point (L,J), column = horseshoe (K,I)), flat
+// index k + nchord*i for both, is n(L,J) . v with
+//   n = (cos DI sin d, sin DI cos d, -cos DI cos d),  d = DELTD(L,J).
+#pragma once
+
+#include <Eigen/Dense>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "vlmfig/images.hpp"
+#include "vlmfig/lattice.hpp"
+#include "vlmfig/wake.hpp"
+
+namespace vlmfig {
+
+// Optional semi-infinite closure of every trailing line after its last node
+// (Model::wake_semi_infinite); legacy: none (finite wake).
+struct WakeClosure {
+  bool enabled = false;
+  Vec3 direction{1.0, 0.0, 0.0};  // unit vector
+};
+
+class InfluenceAssembler {
+ public:
+  InfluenceAssembler(const Lattice& lat, const ImageSet& images);
+  Eigen::MatrixXd matrix(const Wake& wake, std::span<const double> deltd, double dihedral_rad,
+                         const WakeClosure& closure) const;
+
+ private:
+  const Lattice* lat_;
+  ImageSet images_;
+  std::vector<Vec3> wing_;  // velocity at CP r of horseshoe c's wing part: r + n*c
+};
+
+// sin(alpha - DELTS) cos(DI) for every control point.
+Eigen::VectorXd right_hand_side(std::span<const double> slopes_rad, double alpha_rad, double dihedral_rad);
+
+// BIGSUB NEVEN = 2: induced velocity at every station point (see wake.hpp)
+// from all segments and images with their circulation. Legacy
+// (all_bound_vortices = false): only the last bound vortex contributes.
+StationVelocities station_velocities(const Lattice& lat, const Wake& wake, const ImageSet& images,
+                                     const Eigen::VectorXd& gamma, bool all_bound_vortices,
+                                     const WakeClosure& closure);
+
+}  // namespace vlmfig

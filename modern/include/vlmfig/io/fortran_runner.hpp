@@ -1,0 +1,22 @@
+// io/fortran_runner.hpp - `--solver fortran`: run build/bin/vlmfig-legacy.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "vlmfig/analysis.hpp"
+
+namespace vlmfig::io {
+
+// key=value lines of the port's result file (schema vlmfig-legacy-result/1).
+std::map<std::string, std::string> parse_legacy_result(const std::string& text);
+
+// The executable next to `self` (the running vlmfig binary).
+std::filesystem::path locate_legacy_executable(const std::filesystem::path& self);
+
+// Runs every operating point through the Fortran port; throws
+// std::runtime_error with a clear message on failure.
+Result run_fortran(const Case& c, const std::filesystem::path& executable);
+
+}  // namespace vlmfig::io

@@ -1,0 +1,28 @@
+// io/toml_reader.hpp - the TOML case reader (keys: docs/case-format.md).
+#pragma once
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "vlmfig/case.hpp"
+
+namespace vlmfig::io {
+
+// Parse or validation error; key() names the offending TOML key.
+class CaseError : public std::runtime_error {
+ public:
+  CaseError(std::string key, const std::string& message)
+      : std::runtime_error(key.empty() ? message : key + ": " + message), key_(std::move(key)) {}
+  const std::string& key() const noexcept { return key_; }
+
+ private:
+  std::string key_;
+};
+
+// Parses and validates (validate()); throws CaseError on the first problem.
+Case parse_case(std::string_view toml_text, std::string_view source_name = "<string>");
+Case read_case_file(const std::filesystem::path& path);
+
+}  // namespace vlmfig::io

@@ -1,0 +1,57 @@
+// lattice.hpp - panels, bound/trailing points, control points, slopes; flaps.
+//
+// Source: GEOM (points), SLOPE (zero camber), FLAPLE/PERPLE and
+// FLAPTE/PERPTE (flap deflection) of NASA CR-185572, App. B. Lengths in
+// root chords. Index convention: panel (k, i), k chordwise 0..nchord-1 from
+// the leading edge, i spanwise strip 0..nspan-1 from the root;
+// flat index = k + nchord * i (the listing's CNDNS4/CNDNS2 order).
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "vlmfig/case.hpp"
+#include "vlmfig/planform.hpp"
+#include "vlmfig/vec3.hpp"
+
+namespace vlmfig {
+
+struct Lattice {
+  int nchord = 0;
+  int nspan = 0;
+  std::vector<double> strip_width;  // DELY per strip
+  std::vector<double> strip_y;      // YCP(1, J): strip centre
+  std::vector<Vec3> control;        // XCP, YCP, ZCP
+  std::vector<Vec3> left;           // XVLLFT, ...: bound vortex left end
+  std::vector<Vec3> right;          // XVLRGT, ...: bound vortex right end
+  std::vector<double> dzdx;         // DZDX at control points
+  std::vector<Vec3> te_left;        // XTEL, YTEL, ZTEL per strip
+  std::vector<Vec3> te_right;       // XTER, YTER, ZTER per strip
+
+  std::size_t index(int k, int i) const noexcept {
+    return static_cast<std::size_t>(k) + static_cast<std::size_t>(nchord) * static_cast<std::size_t>(i);
+  }
+  std::size_t size() const noexcept { return control.size(); }
+};
+
+// GEOM: undeflected planar lattice (uniform spacing reproduces the listing's
+// repeated additions exactly; cosine spacing: chordwise 0.5(1-cos), spanwise
+// strip edges at s*sin(pi/2 * i/nspan)).
+Lattice build_lattice(const PlanformGeometry& g, const LatticeOptions& opt);
+
+// A flap in root chords with its deflection (rad).
+struct FlapInput {
+  FlapEdge edge = FlapEdge::trailing;
+  double x1 = 0, y1 = 0, x2 = 0, y2 = 0;  // hinge, inboard point first
+  double deflection_rad = 0.0;
+};
+
+// FLAPLE then FLAPTE: lowers flapped points by (distance to hinge) *
+// cos(DI) * sin(delta) and changes control-point slopes by
+// -/+ tan(delta) cos(hinge sweep). Trailing-edge points move only for
+// nchord >= 5 unless the model says otherwise.
+void deflect_flaps(Lattice& lat, const PlanformGeometry& g, std::span<const FlapInput> flaps,
+                   const Model& m);
+
+}  // namespace vlmfig

@@ -1,0 +1,74 @@
+// model.hpp - named model switches, one per quirk of the 1990 program.
+//
+// Every switch is named after the *corrected* behaviour; `false` reproduces
+// TOO.FOR (NASA CR-185572, App. B). The `legacy` preset therefore has all
+// switches false ("all quirks on"). The `reference` variant (all switches
+// true) is a later issue and is rejected by validate() until it lands.
+#pragma once
+
+#include <span>
+#include <string_view>
+
+namespace vlmfig {
+
+enum class Variant { legacy, reference };
+
+struct Model {
+  Variant variant = Variant::legacy;
+
+  // Q1. BIGSUB ILOC 3/4: exact mirror in the inclined ground plane instead of
+  // z' = -z - R sin2a cos2a, x' = XSEC - R cos2a.
+  bool exact_ground_image = false;
+  // Q3/Q11. ZWAKEIN: trace each wake node from the (moved) node upstream instead of
+  // displacing node k from its ORIGINAL flat position with the velocity at
+  // node k-1.
+  bool wake_traced_node_to_node = false;
+  // Q4. BIOTVEC: close each trailing line with a semi-infinite leg after the
+  // last wake node (the listing's wake ends at node NWAKE+1).
+  bool wake_semi_infinite = false;
+  // Q5. BIGSUB NEVEN=2: COSUM is zeroed at every bound-vortex call, so only the
+  // last bound vortex (I=NSPAN, K=NCHORD) contributes to wake velocities.
+  bool wake_velocity_all_bound_vortices = false;
+  // Q8. TOO.FOR main loop: DELTD is set by CNDNS2 after the first assembly, so
+  // the first solve uses undeflected normals in A (slopes only in the RHS).
+  bool first_pass_deflected_normals = false;
+  // Q9. FLAPTE: trailing-edge points are moved only when K == 5 (hard-coded),
+  // i.e. never when NCHORD < 5.
+  bool te_points_move_for_any_nchord = false;
+  // Q7. PPITCH: potential moment arm taken at the control point (3/4 panel);
+  // true: at the bound-vortex midpoint (1/4 panel).
+  bool moment_arm_at_bound_vortex = false;
+  // Q7. PPITCH: potential moment not divided by CBAR (VPITCH is).
+  bool potential_moment_divided_by_chord = false;
+  // Q12. FOUND: (CRAN(1)-CORE) .LT. 1e-7 is always true, so the first LE segment
+  // is used for every y (chords, suction angle XWEE, ALOSS).
+  bool leading_edge_cranks_used = false;
+  // Q6. VORTEX: suction-analogy downwash WI taken at the trailing-edge nodes;
+  // true: at the leading edge (not yet implemented).
+  bool suction_downwash_at_leading_edge = false;
+  // Q10. ZWAKEIN: sticky per-node flags, NODER tested only when NODEL
+  // passed, the sum only when the last node passed; true: converged when
+  // every node's angle in the same pass is below the tolerance.
+  bool wake_convergence_all_nodes = false;
+  // Q16. PERPLE/PERPTE: flapped points only lowered; true: rotated about
+  // the hinge (not yet implemented).
+  bool flap_rotation_exact = false;
+  // Q17. Dihedral only in the normals; true: in the geometry (not yet
+  // implemented).
+  bool dihedral_in_geometry = false;
+};
+
+Model model_preset(Variant v) noexcept;
+
+// Table of switches for the reader, docs and writers.
+struct ModelSwitch {
+  std::string_view key;
+  bool Model::*member;
+  std::string_view description;
+  bool implemented_when_true;
+};
+std::span<const ModelSwitch> model_switches() noexcept;
+
+std::string_view to_string(Variant v) noexcept;
+
+}  // namespace vlmfig

@@ -1,0 +1,199 @@
+// analysis.cpp - the orchestrator (TOO.FOR main program).
+#include "vlmfig/analysis.hpp"
+
+#include <cmath>
+#include <deque>
+#include <numbers>
+#include <optional>
+
+#include "vlmfig/images.hpp"
+#include "vlmfig/influence.hpp"
+#include "vlmfig/solver.hpp"
+
+namespace vlmfig {
+
+class FactorizationCache {
+ public:
+  struct Entry {
+    std::vector<double> deflections;
+    DenseSolver solver;
+    double rcond = 0.0;
+  };
+  Entry* find(const std::vector<double>& d) {
+    for (auto& e : entries_)
+      if (e.deflections == d) return &e;
+    return nullptr;
+  }
+  Entry& add(const std::vector<double>& d) {
+    entries_.push_back({d, DenseSolver{}, 0.0});
+    return entries_.back();
+  }
+
+ private:
+  std::deque<Entry> entries_;
+};
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+
+void throw_if_invalid(const Case& c) {
+  const auto issues = validate(c);
+  if (issues.empty()) return;
+  std::string msg = "invalid case:";
+  for (const auto& i : issues) msg += "\n  " + i.key + ": " + i.message;
+  throw AnalysisError(msg);
+}
+
+PlanformGeometry planform_of(const Case& c) {
+  try {
+    return make_planform(c.planform, c.model);
+  } catch (const std::invalid_argument& e) {
+    throw AnalysisError(e.what());
+  }
+}
+}  // namespace
+
+GeometrySummary geometry_summary(const Case& c) {
+  const PlanformGeometry g = planform_of(c);
+  const double cr = c.planform.root_chord;
+  return {g.span * cr, g.area * cr * cr, g.aspect_ratio, g.mean_chord * cr};
+}
+
+PointSolution solve_point(const Case& c, const OperatingPoint& op) { return solve_point(c, op, nullptr); }
+
+PointSolution solve_point(const Case& c, const OperatingPoint& op, FactorizationCache* cache) {
+  throw_if_invalid(c);
+  if (op.flap_deflections_deg.size() != c.flaps.size())
+    throw AnalysisError("operating point has " + std::to_string(op.flap_deflections_deg.size()) +
+                        " flap deflections for " + std::to_string(c.flaps.size()) + " flaps");
+  const Model& m = c.model;
+  const double cr = c.planform.root_chord;
+  PointSolution s;
+  s.planform = planform_of(c);
+  const PlanformGeometry& g = s.planform;
+  s.lattice = build_lattice(g, c.lattice);
+  std::vector<FlapInput> flaps;
+  for (std::size_t f = 0; f < c.flaps.size(); ++f) {
+    const Flap& fl = c.flaps[f];
+    flaps.push_back({fl.edge, fl.hinge[0][0] / cr, fl.hinge[0][1] / cr, fl.hinge[1][0] / cr, fl.hinge[1][1] / cr,
+                     (kPi / 180.0) * op.flap_deflections_deg[f]});
+  }
+  deflect_flaps(s.lattice, g, flaps, m);
+  Lattice& lat = s.lattice;
+
+  const double alpha = (kPi / 180.0) * op.alpha_deg;
+  const double di = g.dihedral_rad;
+  ImageSet images;
+  if (op.height_over_span) {
+    // GEOM: HOVB = HOVB*BCROP (height at the root TE), SECDIS = HOVB/sin a.
+    images.ground = make_ground_plane(*op.height_over_span * g.span, alpha, m.exact_ground_image);
+  }
+  const WakeClosure closure{m.wake_semi_infinite, {std::cos(alpha), 0.0, std::sin(alpha)}};
+  const double wakdel = c.wake.node_spacing / cr;
+  s.wake = make_flat_wake(lat, c.wake.nodes, wakdel);
+
+  // CNDNS2: DELTS = atan(DZDX); DELTD is zero for the first assembly (legacy).
+  std::vector<double> slopes(lat.size());
+  for (std::size_t i = 0; i < lat.size(); ++i) slopes[i] = std::atan(lat.dzdx[i]);
+  std::vector<double> deltd = m.first_pass_deflected_normals ? slopes : std::vector<double>(lat.size(), 0.0);
+  const Eigen::VectorXd rhs = right_hand_side(slopes, alpha, di);
+
+  // NCMAX: the listing's 19 = 2 * 10 - 1; a flat wake stops at NCOUNT = 2.
+  const int ncmax = c.wake.model == WakeModel::flat ? 2 : 2 * c.wake.max_iterations - 1;
+  // COD = (PI/180.0)*.01 with a default-REAL literal.
+  const double cod = (kPi / 180.0) * static_cast<double>(static_cast<float>(c.wake.tolerance_deg));
+  WakeRelaxer relaxer(lat.nspan, c.wake.nodes, cod);
+  // The matrix is alpha-independent for a flat wake in free air without an
+  // alpha-dependent closure: reuse its factorisation across alphas.
+  const bool reusable = cache && c.wake.model == WakeModel::flat && !images.ground && !closure.enabled;
+  FactorizationCache::Entry* cached = reusable ? cache->find(op.flap_deflections_deg) : nullptr;
+  std::optional<InfluenceAssembler> assembler;
+  DenseSolver local_solver;
+
+  int ncount = 0;
+  for (;;) {
+    // Phase 1.
+    ++ncount;
+    const DenseSolver* solver = &local_solver;
+    if (cached) {
+      solver = &cached->solver;
+      s.rcond = cached->rcond;
+    } else {
+      if (!assembler) assembler.emplace(lat, images);
+      const Eigen::MatrixXd a = assembler->matrix(s.wake, deltd, di, closure);
+      DenseSolver& target = reusable ? cache->add(op.flap_deflections_deg).solver : local_solver;
+      const SolveStatus fs = target.factorize(a);
+      if (!fs.ok) throw AnalysisError("solve at NCOUNT " + std::to_string(ncount) + ": " + fs.message);
+      solver = &target;
+      s.rcond = fs.rcond;
+      if (reusable) cache->find(op.flap_deflections_deg)->rcond = fs.rcond;
+    }
+    deltd = slopes;
+    const SolveStatus ss = solver->solve(rhs, s.gamma);
+    if (!ss.ok) throw AnalysisError("solve at NCOUNT " + std::to_string(ncount) + ": " + ss.message);
+    // Phase 2.
+    ++ncount;
+    const StationVelocities vel =
+        station_velocities(lat, s.wake, images, s.gamma, m.wake_velocity_all_bound_vortices, closure);
+    const bool check = ncount < ncmax;
+    double max_angle = 0.0;
+    const bool done = relaxer.pass(s.wake, vel, alpha, m.wake_traced_node_to_node, check, max_angle,
+                                   m.wake_convergence_all_nodes);
+    if (done || !check) {
+      std::vector<double> wi(static_cast<std::size_t>(lat.nspan));
+      for (std::size_t j = 0; j < wi.size(); ++j) wi[j] = -(vel[j][0].z + vel[j + 1][0].z) / 2.0;
+      MomentReference ref{c.reference.moment_x / cr, c.reference.chord.value_or(cr) / cr};
+      s.loads = compute_loads(lat, g, s.gamma, wi, alpha, ref, m);
+      s.wake_record = {c.wake.model, ncount / 2, done, max_angle * 180.0 / kPi};
+      for (double v : {s.loads.CL, s.loads.CM, s.loads.Kp, s.loads.Kv})
+        if (!std::isfinite(v)) throw AnalysisError("non-finite load coefficient");
+      return s;
+    }
+  }
+}
+
+Result analyze(const Case& c) {
+  throw_if_invalid(c);
+  Result r;
+  r.variant = c.model.variant;
+  r.geometry = geometry_summary(c);
+  r.reference_area = r.geometry.area;
+  r.reference_chord = c.reference.chord.value_or(c.planform.root_chord);
+  r.moment_x = c.reference.moment_x;
+  FactorizationCache cache;
+  for (const OperatingPoint& op : operating_points(c)) {
+    PointResult pr;
+    pr.point = op;
+    const PointSolution s = solve_point(c, op, &cache);
+    pr.loads = s.loads;
+    pr.wake = s.wake_record;
+    if (c.derivatives.alpha || c.derivatives.flaps) {
+      Derivatives d;
+      if (c.derivatives.alpha) {
+        const double h = c.derivatives.alpha_step_deg;
+        OperatingPoint lo = op, hi = op;
+        lo.alpha_deg -= h;
+        hi.alpha_deg += h;
+        const Loads l = solve_point(c, lo, &cache).loads, u = solve_point(c, hi, &cache).loads;
+        d.dCL_dalpha_per_deg = (u.CL - l.CL) / (2.0 * h);
+        d.dCM_dalpha_per_deg = (u.CM - l.CM) / (2.0 * h);
+      }
+      if (c.derivatives.flaps) {
+        const double h = c.derivatives.flap_step_deg;
+        for (std::size_t f = 0; f < c.flaps.size(); ++f) {
+          OperatingPoint lo = op, hi = op;
+          lo.flap_deflections_deg[f] -= h;
+          hi.flap_deflections_deg[f] += h;
+          const Loads l = solve_point(c, lo, &cache).loads, u = solve_point(c, hi, &cache).loads;
+          d.dCL_ddelta_per_deg.push_back((u.CL - l.CL) / (2.0 * h));
+          d.dCM_ddelta_per_deg.push_back((u.CM - l.CM) / (2.0 * h));
+        }
+      }
+      pr.derivatives = d;
+    }
+    r.points.push_back(std::move(pr));
+  }
+  return r;
+}
+
+}  // namespace vlmfig

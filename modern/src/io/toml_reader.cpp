@@ -1,0 +1,267 @@
+// io/toml_reader.cpp - TOML -> Case, unknown keys are errors naming the key.
+#include "vlmfig/io/toml_reader.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <toml++/toml.h>
+#include <vector>
+
+namespace vlmfig::io {
+
+namespace {
+
+std::size_t levenshtein(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0u : 1u)});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string join(const std::string& prefix, std::string_view k) {
+  return prefix.empty() ? std::string(k) : prefix + "." + std::string(k);
+}
+
+[[noreturn]] void unknown_key(const std::string& prefix, std::string_view key, const std::vector<std::string>& allowed) {
+  std::string best;
+  std::size_t best_d = 1000;
+  for (const auto& a : allowed) {
+    const std::size_t d = levenshtein(key, a);
+    if (d < best_d) {
+      best_d = d;
+      best = a;
+    }
+  }
+  std::string msg = "unknown key";
+  if (!best.empty() && best_d <= std::max<std::size_t>(3, key.size() / 3))
+    msg += " (did you mean '" + join(prefix, best) + "'?)";
+  else {
+    msg += " (allowed:";
+    for (const auto& a : allowed) msg += " " + a;
+    msg += ")";
+  }
+  throw CaseError(join(prefix, key), msg);
+}
+
+void check_keys(const toml::table& t, const std::string& prefix, const std::vector<std::string>& allowed) {
+  for (auto&& [k, v] : t) {
+    (void)v;
+    if (std::find(allowed.begin(), allowed.end(), k.str()) == allowed.end()) unknown_key(prefix, k.str(), allowed);
+  }
+}
+
+double get_number(const toml::node& n, const std::string& key) {
+  if (auto d = n.value_exact<double>()) return *d;
+  if (auto i = n.value_exact<int64_t>()) return static_cast<double>(*i);
+  throw CaseError(key, "must be a number");
+}
+
+int get_int(const toml::node& n, const std::string& key) {
+  if (auto i = n.value_exact<int64_t>()) {
+    if (*i < -1000000000 || *i > 1000000000) throw CaseError(key, "integer out of range");
+    return static_cast<int>(*i);
+  }
+  throw CaseError(key, "must be an integer");
+}
+
+bool get_bool(const toml::node& n, const std::string& key) {
+  if (auto b = n.value_exact<bool>()) return *b;
+  throw CaseError(key, "must be true or false");
+}
+
+std::string get_string(const toml::node& n, const std::string& key) {
+  if (auto s = n.value_exact<std::string>()) return *s;
+  throw CaseError(key, "must be a string");
+}
+
+// Number or array of numbers.
+std::vector<double> get_numbers(const toml::node& n, const std::string& key) {
+  std::vector<double> out;
+  if (const toml::array* a = n.as_array()) {
+    for (std::size_t i = 0; i < a->size(); ++i)
+      out.push_back(get_number(*a->get(i), key + "[" + std::to_string(i) + "]"));
+    return out;
+  }
+  out.push_back(get_number(n, key));
+  return out;
+}
+
+const toml::table& get_table(const toml::node& n, const std::string& key) {
+  if (const toml::table* t = n.as_table()) return *t;
+  throw CaseError(key, "must be a table");
+}
+
+void read_planform(const toml::table& t, Planform& p) {
+  const std::string s = "planform";
+  check_keys(t, s,
+             {"root_chord", "leading_edge_sweep_deg", "leading_edge_crank_y", "trailing_edge_sweep_deg",
+              "trailing_edge_crank_y", "tip_chord", "notch_chord", "dihedral_deg"});
+  for (auto&& [k, v] : t) {
+    const std::string key = join(s, k.str());
+    if (k == "root_chord") p.root_chord = get_number(v, key);
+    else if (k == "leading_edge_sweep_deg") p.leading_edge_sweep_deg = get_numbers(v, key);
+    else if (k == "leading_edge_crank_y") p.leading_edge_crank_y = get_numbers(v, key);
+    else if (k == "trailing_edge_sweep_deg") p.trailing_edge_sweep_deg = get_numbers(v, key);
+    else if (k == "trailing_edge_crank_y") p.trailing_edge_crank_y = get_numbers(v, key);
+    else if (k == "tip_chord") p.tip_chord = get_number(v, key);
+    else if (k == "notch_chord") p.notch_chord = get_number(v, key);
+    else if (k == "dihedral_deg") p.dihedral_deg = get_number(v, key);
+  }
+}
+
+void read_lattice(const toml::table& t, LatticeOptions& l) {
+  const std::string s = "lattice";
+  check_keys(t, s, {"chordwise", "spanwise", "spacing"});
+  for (auto&& [k, v] : t) {
+    const std::string key = join(s, k.str());
+    if (k == "chordwise") l.chordwise = get_int(v, key);
+    else if (k == "spanwise") l.spanwise = get_int(v, key);
+    else if (k == "spacing") {
+      const std::string sp = get_string(v, key);
+      if (sp == "uniform") l.spacing = Spacing::uniform;
+      else if (sp == "cosine") l.spacing = Spacing::cosine;
+      else throw CaseError(key, "must be \"uniform\" or \"cosine\", got \"" + sp + "\"");
+    }
+  }
+}
+
+void read_wake(const toml::table& t, WakeOptions& w) {
+  const std::string s = "wake";
+  check_keys(t, s, {"model", "nodes", "node_spacing", "tolerance_deg", "max_iterations"});
+  for (auto&& [k, v] : t) {
+    const std::string key = join(s, k.str());
+    if (k == "model") {
+      const std::string m = get_string(v, key);
+      if (m == "flat") w.model = WakeModel::flat;
+      else if (m == "relaxed") w.model = WakeModel::relaxed;
+      else throw CaseError(key, "must be \"flat\" or \"relaxed\", got \"" + m + "\"");
+    } else if (k == "nodes") w.nodes = get_int(v, key);
+    else if (k == "node_spacing") w.node_spacing = get_number(v, key);
+    else if (k == "tolerance_deg") w.tolerance_deg = get_number(v, key);
+    else if (k == "max_iterations") w.max_iterations = get_int(v, key);
+  }
+}
+
+void read_flight(const toml::table& t, FlightOptions& f) {
+  const std::string s = "flight";
+  check_keys(t, s, {"alpha_deg", "height_over_span"});
+  for (auto&& [k, v] : t) {
+    const std::string key = join(s, k.str());
+    if (k == "alpha_deg") f.alpha_deg = get_numbers(v, key);
+    else if (k == "height_over_span") f.height_over_span = get_numbers(v, key);
+  }
+}
+
+void read_reference(const toml::table& t, ReferenceOptions& r) {
+  const std::string s = "reference";
+  check_keys(t, s, {"moment_x", "chord"});
+  for (auto&& [k, v] : t) {
+    const std::string key = join(s, k.str());
+    if (k == "moment_x") r.moment_x = get_number(v, key);
+    else if (k == "chord") r.chord = get_number(v, key);
+  }
+}
+
+void read_derivatives(const toml::table& t, DerivativeOptions& d) {
+  const std::string s = "derivatives";
+  check_keys(t, s, {"alpha", "alpha_step_deg", "flaps", "flap_step_deg"});
+  for (auto&& [k, v] : t) {
+    const std::string key = join(s, k.str());
+    if (k == "alpha") d.alpha = get_bool(v, key);
+    else if (k == "alpha_step_deg") d.alpha_step_deg = get_number(v, key);
+    else if (k == "flaps") d.flaps = get_bool(v, key);
+    else if (k == "flap_step_deg") d.flap_step_deg = get_number(v, key);
+  }
+}
+
+void read_model(const toml::table& t, Model& m) {
+  const std::string s = "model";
+  std::vector<std::string> allowed{"variant"};
+  for (const auto& sw : model_switches()) allowed.emplace_back(sw.key);
+  check_keys(t, s, allowed);
+  if (const toml::node* v = t.get("variant")) {
+    const std::string var = get_string(*v, "model.variant");
+    if (var == "legacy") m = model_preset(Variant::legacy);
+    else if (var == "reference") m = model_preset(Variant::reference);
+    else throw CaseError("model.variant", "must be \"legacy\" or \"reference\", got \"" + var + "\"");
+  }
+  for (const auto& sw : model_switches())
+    if (const toml::node* v = t.get(sw.key)) m.*(sw.member) = get_bool(*v, join(s, sw.key));
+}
+
+Flap read_flap(const toml::table& t, const std::string& s) {
+  check_keys(t, s, {"edge", "hinge", "deflection_deg"});
+  Flap f;
+  bool have_hinge = false;
+  for (auto&& [k, v] : t) {
+    const std::string key = join(s, k.str());
+    if (k == "edge") {
+      const std::string e = get_string(v, key);
+      if (e == "trailing") f.edge = FlapEdge::trailing;
+      else if (e == "leading") f.edge = FlapEdge::leading;
+      else throw CaseError(key, "must be \"trailing\" or \"leading\", got \"" + e + "\"");
+    } else if (k == "hinge") {
+      const toml::array* a = v.as_array();
+      if (!a || a->size() != 2) throw CaseError(key, "must be [[x1, y1], [x2, y2]]");
+      for (std::size_t i = 0; i < 2; ++i) {
+        const toml::array* pt = a->get(i)->as_array();
+        if (!pt || pt->size() != 2) throw CaseError(key, "must be [[x1, y1], [x2, y2]]");
+        for (std::size_t j = 0; j < 2; ++j)
+          f.hinge[i][j] = get_number(*pt->get(j), key + "[" + std::to_string(i) + "][" + std::to_string(j) + "]");
+      }
+      have_hinge = true;
+    } else if (k == "deflection_deg") f.deflection_deg = get_numbers(v, key);
+  }
+  if (!have_hinge) throw CaseError(join(s, "hinge"), "is required");
+  return f;
+}
+
+}  // namespace
+
+Case parse_case(std::string_view text, std::string_view source_name) {
+  toml::table root;
+  try {
+    root = toml::parse(text, source_name);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << "TOML syntax error at line " << e.source().begin.line << ", column " << e.source().begin.column << ": "
+       << e.description();
+    throw CaseError("", os.str());
+  }
+  Case c;
+  check_keys(root, "", {"title", "planform", "lattice", "wake", "flight", "reference", "model", "derivatives", "flaps"});
+  if (const toml::node* n = root.get("title")) c.title = get_string(*n, "title");
+  if (const toml::node* n = root.get("planform")) read_planform(get_table(*n, "planform"), c.planform);
+  if (const toml::node* n = root.get("lattice")) read_lattice(get_table(*n, "lattice"), c.lattice);
+  if (const toml::node* n = root.get("wake")) read_wake(get_table(*n, "wake"), c.wake);
+  if (const toml::node* n = root.get("flight")) read_flight(get_table(*n, "flight"), c.flight);
+  if (const toml::node* n = root.get("reference")) read_reference(get_table(*n, "reference"), c.reference);
+  if (const toml::node* n = root.get("derivatives")) read_derivatives(get_table(*n, "derivatives"), c.derivatives);
+  if (const toml::node* n = root.get("model")) read_model(get_table(*n, "model"), c.model);
+  if (const toml::node* n = root.get("flaps")) {
+    const toml::array* a = n->as_array();
+    if (!a) throw CaseError("flaps", "must be an array of tables ([[flaps]])");
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const std::string key = "flaps[" + std::to_string(i) + "]";
+      c.flaps.push_back(read_flap(get_table(*a->get(i), key), key));
+    }
+  }
+  const auto issues = validate(c);
+  if (!issues.empty()) throw CaseError(issues.front().key, issues.front().message);
+  return c;
+}
+
+Case read_case_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CaseError("", "cannot open case file " + path.string());
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_case(ss.str(), path.string());
+}
+
+}  // namespace vlmfig::io

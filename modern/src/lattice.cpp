@@ -1,0 +1,293 @@
+// lattice.cpp - GEOM points and FLAPLE/FLAPTE deflections.
+#include "vlmfig/lattice.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace vlmfig {
+
+Lattice build_lattice(const PlanformGeometry& g, const LatticeOptions& opt) {
+  Lattice lat;
+  const int nc = opt.chordwise;
+  const int ns = opt.spanwise;
+  lat.nchord = nc;
+  lat.nspan = ns;
+  const std::size_t n = static_cast<std::size_t>(nc) * static_cast<std::size_t>(ns);
+  lat.control.resize(n);
+  lat.left.resize(n);
+  lat.right.resize(n);
+  lat.dzdx.assign(n, 0.0);  // SLOPE
+  lat.te_left.resize(static_cast<std::size_t>(ns));
+  lat.te_right.resize(static_cast<std::size_t>(ns));
+  lat.strip_width.resize(static_cast<std::size_t>(ns));
+  lat.strip_y.resize(static_cast<std::size_t>(ns));
+  const double pi = std::numbers::pi;
+
+  auto chord_at = [&](double y, double& xlost) {
+    xlost = g.x_leading_edge(y);             // FOUND -> ALOSS
+    const double extra = g.trailing_edge_extra(y);  // TEFIND -> EXTRA
+    return 1.0 + extra - xlost;              // CRDATY = 1.0 + XEXTRA - XLOST
+  };
+
+  if (opt.spacing == Spacing::uniform) {
+    // GEOM loops 900/910, transcribed (repeated additions included).
+    const double dely = g.span / (2.0 * static_cast<double>(ns));
+    std::vector<double> ycp_prev(static_cast<std::size_t>(nc), 0.0);
+    for (int i = 0; i < ns; ++i) {
+      double xcp = 0, xvl = 0, xvr = 0;
+      for (int k = 0; k < nc; ++k) {
+        const std::size_t kk = static_cast<std::size_t>(k);
+        const double ycp = (i == 0) ? dely / 2.0 : ycp_prev[kk] + dely;
+        ycp_prev[kk] = ycp;
+        const double yl = ycp - dely / 2.0;
+        const double yr = ycp + dely / 2.0;
+        double xlost, xlostl, xlostr;
+        const double crd = chord_at(ycp, xlost);
+        const double crdl = chord_at(ycp - dely / 2.0, xlostl);
+        const double crdr = chord_at(ycp + dely / 2.0, xlostr);
+        const double delx = crd / static_cast<double>(nc);
+        const double delxl = crdl / static_cast<double>(nc);
+        const double delxr = crdr / static_cast<double>(nc);
+        if (k == 0) {
+          xcp = .75 * delx + xlost;
+          xvl = .25 * delxl + xlostl;
+          xvr = .25 * delxr + xlostr;
+        } else {
+          xcp = xcp + delx;
+          xvl = xvl + delxl;
+          xvr = xvr + delxr;
+        }
+        const std::size_t id = lat.index(k, i);
+        lat.control[id] = {xcp, ycp, 0.0};
+        lat.left[id] = {xvl, yl, 0.0};
+        lat.right[id] = {xvr, yr, 0.0};
+        const std::size_t ii = static_cast<std::size_t>(i);
+        lat.te_left[ii] = {crdl + xlostl, yl, 0.0};
+        lat.te_right[ii] = {crdr + xlostr, yr, 0.0};
+        lat.strip_width[ii] = dely;
+        if (k == 0) lat.strip_y[ii] = ycp;
+      }
+    }
+    return lat;
+  }
+
+  // Cosine spacing.
+  std::vector<double> edges(static_cast<std::size_t>(ns) + 1);
+  for (int i = 0; i <= ns; ++i)
+    edges[static_cast<std::size_t>(i)] =
+        g.semi_span * std::sin(0.5 * pi * static_cast<double>(i) / static_cast<double>(ns));
+  edges.back() = g.semi_span;
+  std::vector<double> xi(static_cast<std::size_t>(nc) + 1);
+  for (int k = 0; k <= nc; ++k)
+    xi[static_cast<std::size_t>(k)] = 0.5 * (1.0 - std::cos(pi * static_cast<double>(k) / static_cast<double>(nc)));
+  xi.back() = 1.0;
+  for (int i = 0; i < ns; ++i) {
+    const std::size_t ii = static_cast<std::size_t>(i);
+    const double yl = edges[ii];
+    const double yr = edges[ii + 1];
+    const double yc = 0.5 * (yl + yr);
+    double xlost, xlostl, xlostr;
+    const double crd = chord_at(yc, xlost);
+    const double crdl = chord_at(yl, xlostl);
+    const double crdr = chord_at(yr, xlostr);
+    for (int k = 0; k < nc; ++k) {
+      const std::size_t kk = static_cast<std::size_t>(k);
+      const double a = xi[kk];
+      const double d = xi[kk + 1] - xi[kk];
+      const std::size_t id = lat.index(k, i);
+      lat.control[id] = {xlost + crd * (a + 0.75 * d), yc, 0.0};
+      lat.left[id] = {xlostl + crdl * (a + 0.25 * d), yl, 0.0};
+      lat.right[id] = {xlostr + crdr * (a + 0.25 * d), yr, 0.0};
+    }
+    lat.te_left[ii] = {crdl + xlostl, yl, 0.0};
+    lat.te_right[ii] = {crdr + xlostr, yr, 0.0};
+    lat.strip_width[ii] = yr - yl;
+    lat.strip_y[ii] = yc;
+  }
+  return lat;
+}
+
+namespace {
+
+// FLAPTE/PERPTE variables of one trailing-edge flap (streamwise side edges:
+// ILINTI = ILINTO = 1).
+struct TeFlap {
+  double tix, tiy, toy, toutx, touty, tan_f, cos_f, delta;
+};
+
+// FLAPLE/PERPLE variables of one leading-edge flap.
+struct LeFlap {
+  double flinx, fliny, foutx, fouty, tan_f, cos_f, tan_fl, funptx, funpty, flux, fluy, delta;
+};
+
+struct PointRef {
+  Vec3* p;
+  double* slope;  // non-null for control points (LOT/LOW == 1)
+};
+
+void perpte(const TeFlap& f, PointRef pt, double di) {
+  const double x = pt.p->x, y = pt.p->y;
+  double perx = f.toutx + (y - f.touty) * f.tan_f;
+  perx = perx + x * f.tan_f * f.tan_f;
+  perx = perx / (1.0 + f.tan_f * f.tan_f);
+  const double pery = y + (x - perx) * f.tan_f;
+  const double distn = std::pow((x - perx) * (x - perx) + (y - pery) * (y - pery), .5);
+  pt.p->z = pt.p->z - distn * std::cos(di) * std::sin(f.delta);
+  if (pt.slope) *pt.slope = *pt.slope - std::tan(f.delta) * f.cos_f;
+}
+
+void flapte_point(const TeFlap& f, PointRef pt, double di) {
+  const double x = pt.p->x, y = pt.p->y;
+  const double xum = f.tix + (y - f.tiy) * f.tan_f;
+  if (x >= xum && y >= f.tiy && y <= f.toy) perpte(f, pt, di);
+}
+
+void perple(const LeFlap& f, PointRef pt, double di) {
+  const double x = pt.p->x, y = pt.p->y;
+  double perx = (y - f.funpty) * f.tan_f + f.funptx;
+  perx = perx + x * f.tan_f * f.tan_f;
+  perx = perx / (1.0 + f.tan_f * f.tan_f);
+  const double pery = y + (x - perx) * f.tan_f;
+  const double distn = std::pow((x - perx) * (x - perx) + (y - pery) * (y - pery), .5);
+  pt.p->z = pt.p->z - distn * std::cos(di) * std::sin(f.delta);
+  if (pt.slope) *pt.slope = *pt.slope + std::tan(f.delta) * f.cos_f;
+}
+
+// FLAPLE regions 1-3 for flap ja (1-based) of the sorted list.
+void flaple_point(const std::vector<LeFlap>& fl, std::size_t ja, std::size_t numedgl, int ilign,
+                  PointRef pt, double di) {
+  const LeFlap& f = fl[ja - 1];
+  const double x = pt.p->x, y = pt.p->y;
+  // Region 1
+  if (ilign == 1 && ja == 1 && x <= f.flinx) perple(f, pt, di);
+  if (ja != 1 || ilign != 1) {
+    if (x <= f.flinx && x >= f.flux) {
+      const double yum = f.fliny + (f.flinx - x) * f.tan_f;
+      if (y >= yum) perple(f, pt, di);
+    }
+  }
+  // Region 2
+  if (x >= f.flinx && x <= f.foutx) {
+    const double yum = f.fliny + (x - f.flinx) / f.tan_f;
+    if (y >= yum) perple(f, pt, di);
+  }
+  // Region 3
+  if (x >= f.foutx) {
+    if (numedgl == ja) {
+      const double xum = f.flinx + (f.fouty - f.fliny) * f.tan_f;
+      if (x <= xum) {
+        const double yum = f.fouty + (x - xum) / f.tan_f;
+        if (y >= yum) perple(f, pt, di);
+      }
+    } else if (x <= f.funptx && ja < fl.size()) {
+      const LeFlap& n = fl[ja];
+      const double yum = (x - f.flinx) / f.tan_f + f.fliny;
+      if (y > yum) {
+        if (x <= n.flux) {
+          perple(f, pt, di);
+        } else {
+          const double yum2 = n.fluy - (x - n.flux) * n.tan_f;
+          if (y <= yum2) perple(f, pt, di);
+        }
+      }
+    }
+  }
+}
+
+LeFlap make_le_flap(const FlapInput& in, const PlanformGeometry& g) {
+  LeFlap f{};
+  f.flinx = in.x1;
+  f.fliny = in.y1;
+  f.tan_f = (in.x2 - in.x1) / (in.y2 - in.y1);
+  const double fang = std::atan(f.tan_f);
+  f.cos_f = std::cos(fang);
+  f.delta = in.deflection_rad;
+  // FOUT: where the normal to the hinge through its outboard end meets the
+  // leading edge (the hinge end itself when it lies on or ahead of the LE).
+  auto gap = [&](double t) { return (in.x2 - t) - g.x_leading_edge(in.y2 + t * f.tan_f); };
+  double t = 0.0;
+  if (gap(0.0) > 0.0) {
+    double lo = 0.0, hi = in.x2;
+    for (int it = 0; it < 200; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (gap(mid) > 0.0 ? lo : hi) = mid;
+    }
+    t = 0.5 * (lo + hi);
+  }
+  f.foutx = in.x2 - t;
+  f.fouty = in.y2 + t * f.tan_f;
+  f.tan_fl = std::tan(g.leading_edge_angle(f.fouty));  // FLASWE: LE angle from x axis
+  // FLAPLE: foot of FOUT on the hinge (FUNPT) and inboard-edge corner (FLU).
+  double funptx = (f.fouty - f.fliny) * f.tan_f + f.flinx;
+  funptx = funptx + f.foutx * f.tan_f * f.tan_f;
+  funptx = funptx / (1.0 + f.tan_f * f.tan_f);
+  f.funptx = funptx;
+  f.funpty = f.fliny + (funptx - f.flinx) / f.tan_f;
+  double flux = f.fliny - f.fouty + f.flinx * f.tan_f;
+  flux = flux + f.foutx * f.tan_fl;
+  flux = flux / (f.tan_f + f.tan_fl);
+  f.flux = flux;
+  f.fluy = f.fliny + (f.flinx - flux) * f.tan_f;
+  return f;
+}
+
+}  // namespace
+
+void deflect_flaps(Lattice& lat, const PlanformGeometry& g, std::span<const FlapInput> flaps,
+                   const Model& m) {
+  const double di = g.dihedral_rad;
+  // ---- FLAPLE (inboard to outboard order) ----
+  std::vector<FlapInput> le;
+  for (const auto& f : flaps)
+    if (f.edge == FlapEdge::leading) le.push_back(f);
+  std::stable_sort(le.begin(), le.end(), [](const FlapInput& a, const FlapInput& b) { return a.y1 < b.y1; });
+  if (!le.empty()) {
+    std::vector<LeFlap> lf;
+    for (const auto& f : le) lf.push_back(make_le_flap(f, g));
+    std::size_t numedgl = 1;
+    for (std::size_t j = 0; j < le.size(); ++j)
+      if (le[j].y2 >= le[numedgl - 1].y2) numedgl = j + 1;
+    // ILIGN = 1: the first flap starts at the root, its inboard part is
+    // streamwise (region 1: everything ahead of the inboard hinge point).
+    const int ilign = le.front().y1 == 0.0 ? 1 : 0;
+    for (std::size_t ja = 1; ja <= lf.size(); ++ja)
+      for (int i = 0; i < lat.nspan; ++i)
+        for (int k = 0; k < lat.nchord; ++k) {
+          const std::size_t id = lat.index(k, i);
+          flaple_point(lf, ja, numedgl, ilign, {&lat.control[id], &lat.dzdx[id]}, di);
+          flaple_point(lf, ja, numedgl, ilign, {&lat.left[id], nullptr}, di);
+          flaple_point(lf, ja, numedgl, ilign, {&lat.right[id], nullptr}, di);
+        }
+  }
+  // ---- FLAPTE ----
+  for (const auto& in : flaps) {
+    if (in.edge != FlapEdge::trailing) continue;
+    TeFlap f{};
+    f.tan_f = (in.x2 - in.x1) / (in.y2 - in.y1);
+    f.cos_f = std::cos(std::atan(f.tan_f));
+    f.toutx = in.x2;
+    f.touty = in.y2;
+    f.tix = (in.y1 - in.y2) * f.tan_f + in.x2;  // ILINTI = 1
+    f.tiy = in.y1;
+    f.toy = in.y2;  // ILINTO = 1
+    f.delta = in.deflection_rad;
+    // Legacy: the TE points are taken at K == 5 only (never when NCHORD < 5).
+    const int k_te = m.te_points_move_for_any_nchord ? lat.nchord - 1 : 4;
+    for (int i = 0; i < lat.nspan; ++i) {
+      for (int k = 0; k < lat.nchord; ++k) {
+        const std::size_t id = lat.index(k, i);
+        flapte_point(f, {&lat.control[id], &lat.dzdx[id]}, di);
+        flapte_point(f, {&lat.left[id], nullptr}, di);
+        flapte_point(f, {&lat.right[id], nullptr}, di);
+        if (k == k_te) {
+          const std::size_t ii = static_cast<std::size_t>(i);
+          flapte_point(f, {&lat.te_left[ii], nullptr}, di);
+          flapte_point(f, {&lat.te_right[ii], nullptr}, di);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace vlmfig

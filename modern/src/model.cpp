@@ -1,0 +1,59 @@
+// model.cpp - switch table and presets.
+#include "vlmfig/model.hpp"
+
+#include <array>
+
+namespace vlmfig {
+
+namespace {
+constexpr std::array kSwitches{
+    ModelSwitch{"exact_ground_image", &Model::exact_ground_image,
+                "exact mirror in the inclined ground plane (legacy: z' = -z - R sin2a cos2a)", true},
+    ModelSwitch{"wake_traced_node_to_node", &Model::wake_traced_node_to_node,
+                "trace wake nodes from the moved node upstream (legacy: displace node k from its flat "
+                "position with the velocity at node k-1)",
+                true},
+    ModelSwitch{"wake_semi_infinite", &Model::wake_semi_infinite,
+                "close each trailing line with a semi-infinite leg (legacy: finite wake)", true},
+    ModelSwitch{"wake_velocity_all_bound_vortices", &Model::wake_velocity_all_bound_vortices,
+                "all bound vortices induce wake velocities (legacy: only the last one)", true},
+    ModelSwitch{"first_pass_deflected_normals", &Model::first_pass_deflected_normals,
+                "first solve uses deflected normals (legacy: undeflected in A)", true},
+    ModelSwitch{"te_points_move_for_any_nchord", &Model::te_points_move_for_any_nchord,
+                "flapped trailing-edge points move for any chordwise count (legacy: only K == 5)",
+                true},
+    ModelSwitch{"moment_arm_at_bound_vortex", &Model::moment_arm_at_bound_vortex,
+                "potential moment arm at the bound-vortex midpoint (legacy: control point)", true},
+    ModelSwitch{"potential_moment_divided_by_chord", &Model::potential_moment_divided_by_chord,
+                "divide the potential moment by the reference chord (legacy: not divided)", true},
+    ModelSwitch{"leading_edge_cranks_used", &Model::leading_edge_cranks_used,
+                "local LE position/angle honour the LE cranks (legacy: first segment everywhere)",
+                true},
+    ModelSwitch{"suction_downwash_at_leading_edge", &Model::suction_downwash_at_leading_edge,
+                "suction-analogy downwash at the leading edge (legacy: trailing-edge nodes)", false},
+    ModelSwitch{"wake_convergence_all_nodes", &Model::wake_convergence_all_nodes,
+                "wake converged when all node angles of one pass are below tolerance (legacy: sticky flags)",
+                true},
+    ModelSwitch{"flap_rotation_exact", &Model::flap_rotation_exact,
+                "rotate flapped points about the hinge (legacy: lowered only)", false},
+    ModelSwitch{"dihedral_in_geometry", &Model::dihedral_in_geometry,
+                "dihedral in the lattice geometry (legacy: normals only)", false},
+};
+}  // namespace
+
+Model model_preset(Variant v) noexcept {
+  Model m;
+  m.variant = v;
+  if (v == Variant::reference) {
+    for (const auto& s : kSwitches) m.*(s.member) = true;
+  }
+  return m;
+}
+
+std::span<const ModelSwitch> model_switches() noexcept { return kSwitches; }
+
+std::string_view to_string(Variant v) noexcept {
+  return v == Variant::legacy ? "legacy" : "reference";
+}
+
+}  // namespace vlmfig

@@ -1,0 +1,106 @@
+// wake.cpp - ZWAKEIN.
+#include "vlmfig/wake.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vlmfig {
+
+std::string_view to_string(WakeModel m) noexcept { return m == WakeModel::flat ? "flat" : "relaxed"; }
+
+Wake make_flat_wake(const Lattice& lat, int nodes, double spacing) {
+  Wake w;
+  w.spacing = spacing;
+  auto line = [&](Vec3 te) {
+    WakeLine l;
+    l.te = te;
+    for (int k = 1; k <= nodes + 1; ++k) {
+      // XWVLLF(K,I)=XTEL(I)+WAKDEL*FLOAT(K)
+      const Vec3 p{te.x + spacing * static_cast<double>(k), te.y, te.z};
+      l.nodes.push_back(p);
+      l.original.push_back(p);
+    }
+    return l;
+  };
+  for (int i = 0; i < lat.nspan; ++i) {
+    w.left.push_back(line(lat.te_left[static_cast<std::size_t>(i)]));
+    w.right.push_back(line(lat.te_right[static_cast<std::size_t>(i)]));
+  }
+  return w;
+}
+
+WakeRelaxer::WakeRelaxer(int nspan, int nodes, double tolerance_rad)
+    : nspan_(nspan), nodes1_(nodes + 1), cod_(tolerance_rad),
+      nodel_(static_cast<std::size_t>(nspan * (nodes + 1)), 0),
+      noder_(static_cast<std::size_t>(nspan * (nodes + 1)), 0) {}
+
+namespace {
+double mag(Vec3 v) { return std::pow(v.x * v.x + v.y * v.y + v.z * v.z, .5); }
+
+// One side of ZWAKEIN for node k (1-based) of `line`; returns the angle.
+double move_node(WakeLine& line, int k, Vec3 induced,
+                 double alpha, double wakdel, bool traced, const std::vector<Vec3>& old) {
+  const std::size_t kk = static_cast<std::size_t>(k - 1);
+  Vec3 vec1;
+  if (traced) {
+    const Vec3 prev_old = k == 1 ? line.te : old[kk - 1];
+    vec1 = old[kk] - prev_old;
+  } else {
+    vec1 = line.nodes[kk] - (k == 1 ? line.te : line.original[kk - 1]);
+  }
+  Vec3 vec2{std::cos(alpha) + induced.x, induced.y, std::sin(alpha) + induced.z};
+  const double v1mag = mag(vec1);
+  const double v2mag = mag(vec2);
+  vec2 = {vec2.x / v2mag, vec2.y / v2mag, vec2.z / v2mag};
+  if (traced) {
+    const Vec3 prev_new = k == 1 ? line.te : line.nodes[kk - 1];
+    line.nodes[kk] = {prev_new.x + wakdel, prev_new.y + vec2.y * wakdel / vec2.x,
+                      prev_new.z + vec2.z * wakdel / vec2.x};
+  } else {
+    const Vec3 o = line.original[kk];
+    line.nodes[kk] = {o.x, o.y + vec2.y * wakdel / vec2.x, o.z + vec2.z * wakdel / vec2.x};
+  }
+  const double check = (vec1.x * vec2.x + vec1.y * vec2.y + vec1.z * vec2.z) / v1mag;
+  const double chek = std::fabs(1.0 - check);
+  return chek < static_cast<double>(0.000000001f) ? 0.0 : std::acos(check);
+}
+}  // namespace
+
+bool WakeRelaxer::pass(Wake& wake, const StationVelocities& vel, double alpha_rad, bool traced,
+                       bool check, double& max_angle_rad, bool all_nodes) {
+  max_angle_rad = 0.0;
+  bool done = false;
+  for (int i = 0; i < nspan_; ++i) {
+    const std::size_t ii = static_cast<std::size_t>(i);
+    const std::vector<Vec3> old_left = wake.left[ii].nodes;
+    const std::vector<Vec3> old_right = wake.right[ii].nodes;
+    for (int k = 1; k <= nodes1_; ++k) {
+      const std::size_t l = static_cast<std::size_t>(k - 1);  // station point: TE or node k-1
+      const double tl = move_node(wake.left[ii], k, vel[ii][l], alpha_rad, wake.spacing, traced, old_left);
+      const double tr =
+          move_node(wake.right[ii], k, vel[ii + 1][l], alpha_rad, wake.spacing, traced, old_right);
+      max_angle_rad = std::max({max_angle_rad, std::fabs(tl), std::fabs(tr)});
+      if (!check) continue;
+      const std::size_t id = l + static_cast<std::size_t>(nodes1_) * ii;
+      if (std::fabs(tl) < cod_) {
+        nodel_[id] = 1;
+        if (std::fabs(tr) < cod_) {
+          noder_[id] = 1;
+          if (k == nodes1_ && i == nspan_ - 1) {
+            int suml = 0, sumr = 0;
+            for (std::size_t n = 0; n < nodel_.size(); ++n) {
+              suml += nodel_[n];
+              sumr += noder_[n];
+            }
+            const int nsum = nodes1_ * nspan_;
+            if (suml == nsum && sumr == nsum) done = true;
+          }
+        }
+      }
+    }
+  }
+  if (all_nodes) return check && max_angle_rad < cod_;
+  return done;
+}
+
+}  // namespace vlmfig

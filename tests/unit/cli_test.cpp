@@ -1,0 +1,98 @@
+// The CLI contract: vlmfig run CASE.toml [--format] [-o] [--variant] [--solver].
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+#include "test_util.hpp"
+
+namespace {
+struct CliRun {
+  int status;
+  std::string out;
+};
+
+CliRun run_cli(const std::string& args) {
+  const std::string cmd = std::string(VLMFIG_CLI) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int st = p ? pclose(p) : -1;
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+}
+
+std::string example(const char* name) { return std::string(VLMFIG_EXAMPLES_DIR) + "/" + name; }
+
+std::filesystem::path temp_file(const std::string& name, const std::string& text) {
+  const auto p = std::filesystem::temp_directory_path() / ("vlmfig_cli_test_" + name);
+  std::ofstream(p) << text;
+  return p;
+}
+}  // namespace
+
+TEST(Cli, RunListedCaseJson) {
+  const CliRun r = run_cli("run " + example("listed_1990.toml") + " --variant legacy --format json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("schema"), "vlmfig-result/1");
+  EXPECT_EQ(j.at("variant"), "legacy");
+  // Fortran port value (see analysis_test.cpp); JSON keeps 17 digits.
+  EXPECT_TRUE(vlmfig::test::near_rel(j.at("points").at(0).at("CL").get<double>(), 2.05846432038833216, 1e-9));
+}
+
+TEST(Cli, EveryExampleRuns) {
+  for (const auto& e : std::filesystem::directory_iterator(VLMFIG_EXAMPLES_DIR)) {
+    if (e.path().extension() != ".toml") continue;
+    const CliRun r = run_cli("run " + e.path().string() + " --format csv");
+    EXPECT_EQ(r.status, 0) << e.path() << "\n" << r.out;
+    EXPECT_EQ(r.out.rfind("alpha_deg,", 0), 0u) << e.path();
+  }
+}
+
+TEST(Cli, OutputFileAndTable) {
+  const auto out = std::filesystem::temp_directory_path() / "vlmfig_cli_test_out.txt";
+  const CliRun r = run_cli("run " + example("listed_1990.toml") + " --format table -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::ifstream in(out);
+  std::string first;
+  std::getline(in, first);
+  EXPECT_NE(first.find("vlmfig (legacy"), std::string::npos);
+}
+
+TEST(Cli, UnknownKeyExitsWithItsName) {
+  const auto p = temp_file("unknown.toml", "[wake]\nnode = 5\n");
+  const CliRun r = run_cli("run " + p.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("wake.node"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("did you mean 'wake.nodes'"), std::string::npos) << r.out;
+}
+
+TEST(Cli, ReferenceVariantIsNotYetImplemented) {
+  const CliRun r = run_cli("run " + example("listed_1990.toml") + " --variant reference");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("not yet implemented"), std::string::npos) << r.out;
+}
+
+TEST(Cli, FortranSolverAgreesWithModern) {
+  if (!std::filesystem::exists(std::string(VLMFIG_BIN_DIR) + "/vlmfig-legacy"))
+    GTEST_SKIP() << "vlmfig-legacy not built";
+  const CliRun f = run_cli("run " + example("listed_1990.toml") + " --solver fortran");
+  ASSERT_EQ(f.status, 0) << f.out;
+  const auto j = nlohmann::json::parse(f.out);
+  EXPECT_EQ(j.at("solver"), "fortran");
+  const auto& p = j.at("points").at(0);
+  // The 1e-9 contract between the legacy variant and the port.
+  EXPECT_TRUE(vlmfig::test::near_rel(p.at("CL").get<double>(), 2.05846432038833216, 1e-9));
+  EXPECT_TRUE(vlmfig::test::near_rel(p.at("CM").get<double>(), -1.31254392994988045, 1e-9));
+  EXPECT_EQ(p.at("wake").at("iterations"), 10);
+}
+
+TEST(Cli, NamelistSubcommand) {
+  const CliRun r = run_cli("namelist " + example("listed_1990.toml"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("&PANEL"), std::string::npos);
+  EXPECT_NE(r.out.find("NCMAX=19"), std::string::npos);
+}

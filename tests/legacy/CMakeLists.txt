@@ -29,3 +29,14 @@ target_link_libraries(leqt1f_shim_check PRIVATE ${LAPACK_LIBRARIES})
 add_dependencies(legacy_port_test leqt1f_shim_check)
 target_compile_definitions(legacy_port_test PRIVATE
   VLMFIG_LEQT1F_CHECK="$<TARGET_FILE:leqt1f_shim_check>")
+
+# Every -Wall warning of the port must be of a kind RESTORATION.md explains.
+foreach(src TOO.FOR vlmfix.f vlmnml.f leqt1f_lapack.f)
+  add_test(NAME LegacyFortranWarnings.${src}
+    COMMAND ${CMAKE_COMMAND} -D FC=${CMAKE_Fortran_COMPILER}
+      -D SRC=${CMAKE_CURRENT_SOURCE_DIR}/../../legacy_fortran/${src}
+      -D INC1=${CMAKE_CURRENT_SOURCE_DIR}/../../legacy_fortran/listed
+      -D INC2=${CMAKE_CURRENT_SOURCE_DIR}/../../legacy_fortran
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/fortran_warnings.cmake)
+  set_tests_properties(LegacyFortranWarnings.${src} PROPERTIES LABELS legacy)
+endforeach()

@@ -1,0 +1,37 @@
+# ctest script: compile the port with -Wall (syntax and semantics only) and
+# fail on any warning whose kind is not one of those RESTORATION.md (section
+# 4, W-1..W-5) explains as required by faithfulness.
+# -D FC=gfortran -D SRC=.../TOO.FOR -D INC1=.../listed -D INC2=.../legacy_fortran
+execute_process(
+  COMMAND ${FC} -fsyntax-only -Wall -ffixed-form -ffixed-line-length-72
+          -Werror=line-truncation -I${INC1} -I${INC2} ${SRC}
+  RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "gfortran failed on ${SRC}:\n${err}")
+endif()
+# CMake lists split on ";", which gfortran messages contain.
+string(REPLACE ";" "," err "${err}")
+string(REGEX MATCHALL "Warning: [^\n]*" warnings "${err}")
+set(allowed
+  "Padding of [0-9]+ bytes required before .* in COMMON"  # W-1 BLOK.FOR as printed
+  "Unused variable .* declared at"                       # W-2 BLOK.FOR's local arrays
+  "Shared DO termination label"                          # W-3 the listing's DO style
+  "moved from stack to static storage"                   # W-4 large local arrays
+  "may be used uninitialized")                           # W-5 GEOM's ICE loop
+list(LENGTH warnings n)
+set(bad "")
+foreach(w IN LISTS warnings)
+  set(ok FALSE)
+  foreach(a IN LISTS allowed)
+    if(w MATCHES "${a}")
+      set(ok TRUE)
+    endif()
+  endforeach()
+  if(NOT ok)
+    string(APPEND bad "  ${w}\n")
+  endif()
+endforeach()
+if(bad)
+  message(FATAL_ERROR "undocumented gfortran warnings in ${SRC}:\n${bad}")
+endif()
+message(STATUS "${n} warnings, all of the kinds RESTORATION.md documents (W-1..W-5)")

@@ -19,7 +19,7 @@ std::string error_key(const std::string& toml) {
 }  // namespace
 
 TEST(TomlReader, DefaultsAreThe1990Programs) {
-  const Case c = parse_case("");
+  const Case c = parse_case("title = \"defaults\"\n");
   EXPECT_EQ(c.lattice.chordwise, 5);  // PANEL.FOR
   EXPECT_EQ(c.lattice.spanwise, 4);
   EXPECT_EQ(c.wake.nodes, 10);

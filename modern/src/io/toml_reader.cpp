@@ -2,6 +2,7 @@
 #include "vlmfig/io/toml_reader.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <toml++/toml.h>
@@ -221,18 +222,119 @@ Flap read_flap(const toml::table& t, const std::string& s) {
   return f;
 }
 
+
+// toml++ 3.3.0 (Debian 12) reaches __builtin_unreachable in
+// is_non_ascii_horizontal_whitespace() for code points U+00A1..U+0499,
+// U+2F6E..U+3367 and U+FBA6..U+FEFE (found by fuzz/case_reader_fuzzer), i.e.
+// undefined behaviour on ordinary text such as an accented letter. The
+// reader therefore hands toml++ pure ASCII: non-ASCII text is allowed only in
+// comments (replaced by spaces) and in basic strings (rewritten as \uXXXX
+// escapes, so the parsed string is unchanged); anywhere else it is an error
+// naming the line and column. The same pass rejects invalid UTF-8, NUL bytes
+// and files over kMaxCaseBytes.
+constexpr std::size_t kMaxCaseBytes = 1u << 20;  // a case file is a few kB
+
+std::string ascii_for_tomlpp(std::string_view in) {
+  if (in.size() > kMaxCaseBytes)
+    throw CaseError("", "case file is " + std::to_string(in.size()) + " bytes; the limit is " +
+                            std::to_string(kMaxCaseBytes) + " (1 MiB)");
+  enum class St { outside, comment, basic, literal, ml_basic, ml_literal };
+  St st = St::outside;
+  std::string out;
+  out.reserve(in.size() + 16);
+  std::size_t line = 1, col = 1;
+  auto where = [&] { return "line " + std::to_string(line) + ", column " + std::to_string(col); };
+  auto starts = [&](std::size_t i, std::string_view t) { return in.substr(i, t.size()) == t; };
+  for (std::size_t i = 0; i < in.size();) {
+    const auto c = static_cast<unsigned char>(in[i]);
+    if (c == 0) throw CaseError("", "NUL byte at " + where() + ": not a text file");
+    if (c >= 0x80) {
+      // Decode one UTF-8 sequence (RFC 3629: no overlongs, no surrogates).
+      std::size_t n = c >= 0xF0 ? 4 : c >= 0xE0 ? 3 : c >= 0xC2 ? 2 : 0;
+      if (c > 0xF4) n = 0;
+      char32_t cp = n == 2 ? (c & 0x1Fu) : n == 3 ? (c & 0x0Fu) : (c & 0x07u);
+      bool ok = n != 0 && i + n <= in.size();
+      for (std::size_t k = 1; ok && k < n; ++k) {
+        const auto t = static_cast<unsigned char>(in[i + k]);
+        ok = (t & 0xC0u) == 0x80u;
+        cp = (cp << 6) | (t & 0x3Fu);
+      }
+      ok = ok && !(n == 3 && cp < 0x800) && !(n == 4 && (cp < 0x10000 || cp > 0x10FFFF)) &&
+           !(cp >= 0xD800 && cp <= 0xDFFF);
+      if (!ok) throw CaseError("", "invalid UTF-8 at " + where() + ": not a text case file");
+      if (st == St::comment) {
+        out += ' ';
+      } else if (st == St::basic || st == St::ml_basic) {
+        char buf[16];
+        std::snprintf(buf, sizeof buf, cp > 0xFFFF ? "\\U%08X" : "\\u%04X", static_cast<unsigned>(cp));
+        out += buf;
+      } else {
+        throw CaseError("", "non-ASCII character at " + where() +
+                                " outside a comment or a \"...\" string (TOML keys and numbers are ASCII)");
+      }
+      i += n;
+      ++col;
+      continue;
+    }
+    const char ch = static_cast<char>(c);
+    std::size_t take = 1;  // bytes copied verbatim at this step
+    switch (st) {
+      case St::outside:
+        if (ch == '#') st = St::comment;
+        else if (starts(i, "\"\"\"")) { take = 3; st = St::ml_basic; }
+        else if (starts(i, "'''")) { take = 3; st = St::ml_literal; }
+        else if (ch == '"') st = St::basic;
+        else if (ch == '\'') st = St::literal;
+        break;
+      case St::comment:
+        if (ch == '\n') st = St::outside;
+        break;
+      case St::basic:
+      case St::ml_basic:
+        if (ch == '\\' && i + 1 < in.size() && static_cast<unsigned char>(in[i + 1]) < 0x80) take = 2;
+        else if (st == St::basic && (ch == '"' || ch == '\n')) st = St::outside;
+        else if (st == St::ml_basic && starts(i, "\"\"\"")) {
+          take = 3;  // the closing delimiter may carry up to two content quotes
+          while (take < 5 && i + take < in.size() && in[i + take] == '"') ++take;
+          st = St::outside;
+        }
+        break;
+      case St::literal:
+        if (ch == '\'' || ch == '\n') st = St::outside;
+        break;
+      case St::ml_literal:
+        if (starts(i, "'''")) {
+          take = 3;
+          while (take < 5 && i + take < in.size() && in[i + take] == '\'') ++take;
+          st = St::outside;
+        }
+        break;
+    }
+    for (std::size_t k = 0; k < take; ++k) {
+      out += in[i + k];
+      if (in[i + k] == '\n') { ++line; col = 1; } else { ++col; }
+    }
+    i += take;
+  }
+  return out;
+}
+
 }  // namespace
 
 Case parse_case(std::string_view text, std::string_view source_name) {
   toml::table root;
   try {
-    root = toml::parse(text, source_name);
+    const std::string ascii = ascii_for_tomlpp(text);
+    root = toml::parse(ascii, source_name);
   } catch (const toml::parse_error& e) {
     std::ostringstream os;
     os << "TOML syntax error at line " << e.source().begin.line << ", column " << e.source().begin.column << ": "
        << e.description();
     throw CaseError("", os.str());
   }
+  if (root.empty())
+    throw CaseError("", "the case file holds no keys (an empty file?); a case needs at least one table such as "
+                        "[planform] or [flight]");
   Case c;
   check_keys(root, "", {"title", "planform", "lattice", "wake", "flight", "reference", "model", "derivatives", "flaps"});
   if (const toml::node* n = root.get("title")) c.title = get_string(*n, "title");

@@ -1,0 +1,74 @@
+// The case reader on hostile input: every outcome is either a valid Case or a
+// CaseError whose message says what and where; never a crash or UB (the
+// sanitizer build runs these).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "vlmfig/io/toml_reader.hpp"
+
+using vlmfig::io::CaseError;
+using vlmfig::io::parse_case;
+
+namespace {
+std::string error_of(const std::string& text) {
+  try {
+    (void)parse_case(text, "test");
+  } catch (const CaseError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(ReaderRobustness, NonAsciiInCommentsAndBasicStringsIsKept) {
+  const vlmfig::Case c = parse_case(
+      "# Δ-Flügel, 70°\ntitle = \"Δ wing — 70°\"\n[planform]\nleading_edge_sweep_deg = 70.0 # Λ\n", "t");
+  EXPECT_EQ(c.title, "Δ wing — 70°");  // rewritten as \u escapes and parsed back unchanged
+  EXPECT_DOUBLE_EQ(c.planform.leading_edge_sweep_deg.at(0), 70.0);
+}
+
+TEST(ReaderRobustness, NonAsciiOutsideStringsNamesLineAndColumn) {
+  const std::string e = error_of("[planform]\nleading_edge_sweep_deg = 7é\n");
+  EXPECT_NE(e.find("non-ASCII"), std::string::npos) << e;
+  EXPECT_NE(e.find("line 2, column 27"), std::string::npos) << e;
+}
+
+TEST(ReaderRobustness, InvalidUtf8AndBinaryAreRefused) {
+  EXPECT_NE(error_of("title = \"a\xC3\x28\"\n").find("invalid UTF-8 at line 1"), std::string::npos);
+  EXPECT_NE(error_of("title = \"\xED\xA0\x80\"\n").find("invalid UTF-8"), std::string::npos)
+      << "a UTF-16 surrogate encoded in UTF-8 is not UTF-8";
+  EXPECT_NE(error_of(std::string("x = 1\n\0\x01\x02", 9)).find("NUL byte at line 2"), std::string::npos);
+}
+
+TEST(ReaderRobustness, HugeFileIsRefusedBeforeParsing) {
+  const std::string big(2u << 20, '#');
+  EXPECT_NE(error_of(big).find("the limit is 1048576"), std::string::npos);
+}
+
+TEST(ReaderRobustness, EmptyFileIsRefused) {
+  // Valid TOML, but an empty case file is a truncated or wrong file, not a request
+  // for the defaults.
+  EXPECT_NE(error_of("").find("holds no keys"), std::string::npos);
+  EXPECT_NE(error_of("# only a comment\n\n").find("holds no keys"), std::string::npos);
+}
+
+TEST(ReaderRobustness, FuzzerFindingsStayFixed) {
+  // Each file in fuzz/regressions once crashed or hit UB in the reader.
+  int n = 0;
+  for (const auto& f : std::filesystem::directory_iterator(VLMFIG_FUZZ_REGRESSIONS)) {
+    std::ifstream in(f.path(), std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    try {
+      (void)parse_case(ss.str(), f.path().string());
+    } catch (const CaseError& e) {
+      EXPECT_FALSE(std::string(e.what()).empty()) << f.path();
+    }
+    ++n;
+  }
+  EXPECT_GE(n, 1) << "the regression corpus is missing";
+}

@@ -5,10 +5,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 
 #include "vlmfig/io/toml_reader.hpp"
+#include "vlmfig/io/writers.hpp"
 
 using vlmfig::io::CaseError;
 using vlmfig::io::parse_case;
@@ -71,4 +73,35 @@ TEST(ReaderRobustness, FuzzerFindingsStayFixed) {
     ++n;
   }
   EXPECT_GE(n, 1) << "the regression corpus is missing";
+}
+
+// ------------------------------------------------------------ writers
+
+TEST(WriterRobustness, NonFiniteValueIsAnErrorNotOutput) {
+  vlmfig::Result r;
+  vlmfig::PointResult p;
+  p.point.alpha_deg = 10.0;
+  p.loads.CL = std::numeric_limits<double>::quiet_NaN();
+  r.points.push_back(p);
+  for (auto writer : {vlmfig::io::write_json, vlmfig::io::write_csv, vlmfig::io::write_table}) {
+    try {
+      (void)writer(r);
+      ADD_FAILURE() << "a NaN CL was written";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("result.points[0].CL"), std::string::npos) << e.what();
+    }
+  }
+  r.points[0].loads.CL = 0.5;
+  r.points[0].wake.residual_deg = std::numeric_limits<double>::infinity();
+  EXPECT_THROW((void)vlmfig::io::write_json(r), std::runtime_error);
+}
+
+TEST(WriterRobustness, StripLoadsAreInTheJson) {
+  vlmfig::Result r;
+  vlmfig::PointResult p;
+  p.loads.strips.push_back({0.1, 0.2, 0.3, 0.01, 1.5, 0.05});
+  r.points.push_back(p);
+  const auto j = nlohmann::json::parse(vlmfig::io::write_json(r));
+  ASSERT_EQ(j["points"][0]["strips"].size(), 1u);
+  EXPECT_DOUBLE_EQ(j["points"][0]["strips"][0]["circulation"].get<double>(), 0.3);
 }

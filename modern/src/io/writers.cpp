@@ -1,7 +1,9 @@
 // io/writers.cpp
 #include "vlmfig/io/writers.hpp"
 
+#include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <sstream>
 
 namespace vlmfig::io {
@@ -34,6 +36,15 @@ nlohmann::json to_json(const Result& r) {
     o["CM"] = p.loads.CM;
     o["Kp"] = p.loads.Kp;
     o["Kv"] = p.loads.Kv;
+    json strips = json::array();
+    for (const StripLoad& st : p.loads.strips)
+      strips.push_back({{"y", st.y},
+                        {"width", st.width},
+                        {"circulation", st.circulation},
+                        {"downwash", st.downwash},
+                        {"Kp", st.kp},
+                        {"CL_vortex", st.cl_vortex}});
+    o["strips"] = strips;
     o["wake"] = {{"model", std::string(to_string(p.wake.model))},
                  {"iterations", p.wake.iterations},
                  {"converged", p.wake.converged},
@@ -54,7 +65,24 @@ nlohmann::json to_json(const Result& r) {
   return j;
 }
 
-std::string write_json(const Result& r) { return to_json(r).dump(2) + "\n"; }
+namespace {
+// nlohmann::json writes NaN and Inf as null: a non-finite number anywhere in a
+// result is an error, never output (the path names the field).
+void require_finite(const nlohmann::json& j, const std::string& path) {
+  if (j.is_number_float() && !std::isfinite(j.get<double>()))
+    throw std::runtime_error("non-finite value in the result at " + path + "; no output written");
+  if (j.is_object())
+    for (auto it = j.begin(); it != j.end(); ++it) require_finite(*it, path + "." + it.key());
+  if (j.is_array())
+    for (std::size_t i = 0; i < j.size(); ++i) require_finite(j[i], path + "[" + std::to_string(i) + "]");
+}
+}  // namespace
+
+std::string write_json(const Result& r) {
+  const nlohmann::json j = to_json(r);
+  require_finite(j, "result");
+  return j.dump(2) + "\n";
+}
 
 namespace {
 std::string num(double v) {
@@ -65,6 +93,7 @@ std::string num(double v) {
 }  // namespace
 
 std::string write_csv(const Result& r) {
+  require_finite(to_json(r), "result");
   std::ostringstream os;
   std::size_t nflaps = r.points.empty() ? 0 : r.points.front().point.flap_deflections_deg.size();
   os << "alpha_deg,height_over_span";
@@ -84,6 +113,7 @@ std::string write_csv(const Result& r) {
 }
 
 std::string write_table(const Result& r) {
+  require_finite(to_json(r), "result");
   std::ostringstream os;
   char buf[256];
   os << "vlmfig (" << to_string(r.variant) << ", solver " << r.solver << ")\n";

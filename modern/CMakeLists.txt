@@ -14,6 +14,7 @@ add_library(vlmfig
   src/model.cpp
   src/planform.cpp
   src/lattice.cpp
+  src/surface.cpp
   src/kernels.cpp
   src/images.cpp
   src/influence.cpp
@@ -21,10 +22,17 @@ add_library(vlmfig
   src/wake.cpp
   src/loads.cpp
   src/analysis.cpp
+  src/variants.cpp
   src/io/toml_reader.cpp
   src/io/writers.cpp
   src/io/namelist.cpp
   src/io/fortran_runner.cpp
+  src/io/diff.cpp
+  src/report/dataset.cpp
+  src/report/sim.cpp
+  src/report/validation.cpp
+  src/report/claims.cpp
+  src/report/report.cpp
 )
 add_library(vlmfig::vlmfig ALIAS vlmfig)
 target_include_directories(vlmfig PUBLIC

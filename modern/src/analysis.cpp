@@ -1,8 +1,12 @@
 // analysis.cpp - the orchestrator (TOO.FOR main program).
 #include "vlmfig/analysis.hpp"
 
+#include "vlmfig/surface.hpp"
+
 #include <cmath>
+#include <algorithm>
 #include <deque>
+#include <limits>
 #include <numbers>
 #include <optional>
 
@@ -44,6 +48,23 @@ void throw_if_invalid(const Case& c) {
   throw AnalysisError(msg);
 }
 
+// WI_j = -sum_k Gamma_kj w_kj / G_j (loads.hpp): the Gamma-weighted mean
+// downwash on strip j; 0 for a strip without net circulation.
+std::vector<double> mean_strip_downwash(const Lattice& lat, const Eigen::VectorXd& gamma, const std::vector<Vec3>& v) {
+  std::vector<double> wi(static_cast<std::size_t>(lat.nspan), 0.0);
+  for (int j = 0; j < lat.nspan; ++j) {
+    double gsum = 0.0, gw = 0.0;
+    for (int k = 0; k < lat.nchord; ++k) {
+      const std::size_t q = lat.index(k, j);
+      const double gm = gamma(static_cast<Eigen::Index>(q));
+      gsum += gm;
+      gw += gm * v[q].z;
+    }
+    wi[static_cast<std::size_t>(j)] = gsum != 0.0 ? -gw / gsum : 0.0;
+  }
+  return wi;
+}
+
 PlanformGeometry planform_of(const Case& c) {
   try {
     return make_planform(c.planform, c.model);
@@ -72,6 +93,7 @@ PointSolution solve_point(const Case& c, const OperatingPoint& op, Factorization
   s.planform = planform_of(c);
   const PlanformGeometry& g = s.planform;
   s.lattice = build_lattice(g, c.lattice);
+  apply_surface(s.lattice, g, c.surface);  // ZWINGIN + SLOPE: camber and twist, before the flaps
   std::vector<FlapInput> flaps;
   for (std::size_t f = 0; f < c.flaps.size(); ++f) {
     const Flap& fl = c.flaps[f];
@@ -88,9 +110,14 @@ PointSolution solve_point(const Case& c, const OperatingPoint& op, Factorization
     // GEOM: HOVB = HOVB*BCROP (height at the root TE), SECDIS = HOVB/sin a.
     images.ground = make_ground_plane(*op.height_over_span * g.span, alpha, m.exact_ground_image);
   }
-  const WakeClosure closure{m.wake_semi_infinite, {std::cos(alpha), 0.0, std::sin(alpha)}};
+  // The semi-infinite closure runs along the free stream; a flat wake in
+  // the chord plane is closed in the chord plane (its legs stay straight).
+  const bool chord_plane = c.wake.model == WakeModel::flat && !m.flat_wake_along_freestream;
+  const WakeClosure closure{m.wake_semi_infinite,
+                            chord_plane && m.wake_semi_infinite ? Vec3{1.0, 0.0, 0.0}
+                                                                : Vec3{std::cos(alpha), 0.0, std::sin(alpha)}};
   const double wakdel = c.wake.node_spacing / cr;
-  s.wake = make_flat_wake(lat, c.wake.nodes, wakdel);
+  s.wake = make_flat_wake(lat, c.wake.nodes, wakdel, m.flat_wake_along_freestream ? std::tan(alpha) : 0.0);
 
   // CNDNS2: DELTS = atan(DZDX); DELTD is zero for the first assembly (legacy).
   std::vector<double> slopes(lat.size());
@@ -109,6 +136,13 @@ PointSolution solve_point(const Case& c, const OperatingPoint& op, Factorization
   FactorizationCache::Entry* cached = reusable ? cache->find(op.flap_deflections_deg) : nullptr;
   std::optional<InfluenceAssembler> assembler;
   DenseSolver local_solver;
+
+  // Reference tracing (Model::wake_traced_node_to_node): arc-length steps,
+  // ground safeguard, under-relaxation halved whenever the residual grows.
+  TraceOptions trace;
+  trace.arc_length = m.wake_traced_node_to_node;
+  trace.ground = images.ground ? &*images.ground : nullptr;
+  double previous_angle = std::numeric_limits<double>::infinity();
 
   int ncount = 0;
   for (;;) {
@@ -137,13 +171,49 @@ PointSolution solve_point(const Case& c, const OperatingPoint& op, Factorization
         station_velocities(lat, s.wake, images, s.gamma, m.wake_velocity_all_bound_vortices, closure);
     const bool check = ncount < ncmax;
     double max_angle = 0.0;
+    // The loads belong to the wake gamma was solved with (before this move).
+    const Wake solved_wake = m.suction_from_near_field_thrust ? s.wake : Wake{};
     const bool done = relaxer.pass(s.wake, vel, alpha, m.wake_traced_node_to_node, check, max_angle,
-                                   m.wake_convergence_all_nodes);
+                                   m.wake_convergence_all_nodes, trace);
+    if (trace.arc_length && max_angle > previous_angle) trace.relaxation = std::max(0.25, 0.5 * trace.relaxation);
+    previous_angle = max_angle;
     if (done || !check) {
       std::vector<double> wi(static_cast<std::size_t>(lat.nspan));
-      for (std::size_t j = 0; j < wi.size(); ++j) wi[j] = -(vel[j][0].z + vel[j + 1][0].z) / 2.0;
+      std::vector<Vec3> le_points;
+      std::vector<int> le_strip;
+      if (m.suction_from_near_field_thrust) {
+        // Midpoints of the bound vortices (the Kutta-Joukowski force points).
+        for (std::size_t q = 0; q < lat.size(); ++q) {
+          le_points.push_back(0.5 * (lat.left[q] + lat.right[q]));
+          le_strip.push_back(-1);
+        }
+        wi = mean_strip_downwash(lat, s.gamma,
+                                 induced_velocities(lat, solved_wake, images, s.gamma, closure, le_points, le_strip));
+      } else {
+        for (std::size_t j = 0; j < wi.size(); ++j) wi[j] = -(vel[j][0].z + vel[j + 1][0].z) / 2.0;
+      }
+      std::optional<UnitSolution> unit;
+      if (m.zero_alpha_limits && std::sin(alpha) == 0.0) {
+        // Linearisation: d(rhs)/d(alpha) = cos(alpha - DELTS) cos(DI).
+        Eigen::VectorXd drhs(rhs.size());
+        for (std::size_t i = 0; i < slopes.size(); ++i)
+          drhs(static_cast<Eigen::Index>(i)) = std::cos(alpha - slopes[i]) * std::cos(di);
+        unit.emplace();
+        const SolveStatus us = solver->solve(drhs, unit->gamma);
+        if (!us.ok) throw AnalysisError("unit-alpha solve: " + us.message);
+        unit->wi.assign(wi.size(), 0.0);
+        if (m.suction_from_near_field_thrust) {
+          unit->wi = mean_strip_downwash(
+              lat, unit->gamma, induced_velocities(lat, solved_wake, images, unit->gamma, closure, le_points, le_strip));
+        } else {
+          const StationVelocities v1 = station_velocities(lat, solved_wake.left.empty() ? s.wake : solved_wake,
+                                                          images, unit->gamma, m.wake_velocity_all_bound_vortices,
+                                                          closure);
+          for (std::size_t j = 0; j < wi.size(); ++j) unit->wi[j] = -(v1[j][0].z + v1[j + 1][0].z) / 2.0;
+        }
+      }
       MomentReference ref{c.reference.moment_x / cr, c.reference.chord.value_or(cr) / cr};
-      s.loads = compute_loads(lat, g, s.gamma, wi, alpha, ref, m);
+      s.loads = compute_loads(lat, g, s.gamma, wi, alpha, ref, m, unit ? &*unit : nullptr);
       s.wake_record = {c.wake.model, ncount / 2, done, max_angle * 180.0 / kPi};
       for (double v : {s.loads.CL, s.loads.CM, s.loads.Kp, s.loads.Kv})
         if (!std::isfinite(v)) throw AnalysisError("non-finite load coefficient");

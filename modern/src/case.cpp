@@ -1,6 +1,8 @@
 // case.cpp - validation in one place; every message names its key.
 #include "vlmfig/case.hpp"
 
+#include "vlmfig/surface.hpp"
+
 #include <cmath>
 #include <sstream>
 
@@ -18,6 +20,7 @@ std::vector<ValidationIssue> validate(const Case& c) {
   std::vector<ValidationIssue> out;
   auto bad = [&](std::string key, std::string msg) { out.push_back({std::move(key), std::move(msg)}); };
   const Planform& p = c.planform;
+  for (auto& [key, msg] : surface_issues(c.surface)) bad(key, msg);
 
   if (!(p.root_chord > 0.0) || !finite(p.root_chord)) bad("planform.root_chord", "must be > 0");
   if (p.leading_edge_sweep_deg.empty() || p.leading_edge_sweep_deg.size() > 10)
@@ -69,10 +72,15 @@ std::vector<ValidationIssue> validate(const Case& c) {
     const double a = c.flight.alpha_deg[i];
     // The suction analogy divides by sin(alpha) (Kp, Kv) and the ground
     // image by sin(alpha) (SECDIS): alpha = 0 is outside the 1990 method.
-    if (!finite(a) || a == 0.0 || !(std::fabs(a) < 90.0))
+    // model.zero_alpha_limits (Q2) removes both divisions; the wing must
+    // still be above the ground (alpha >= 0 with the height at the root TE).
+    const bool zero_ok = c.model.zero_alpha_limits;
+    const bool ground_zero_ok = zero_ok && c.model.exact_ground_image;
+    if (!finite(a) || (a == 0.0 && !zero_ok) || !(std::fabs(a) < 90.0))
       bad(idx("flight.alpha_deg", i), "must be nonzero with |alpha| < 90 degrees (Kp, Kv divide by sin alpha)");
-    else if (!c.flight.height_over_span.empty() && !(a > 0.0))
-      bad(idx("flight.alpha_deg", i), "must be > 0 in ground effect (the ground image divides h by sin alpha)");
+    else if (!c.flight.height_over_span.empty() && !(a > 0.0) && !(a == 0.0 && ground_zero_ok))
+      bad(idx("flight.alpha_deg", i), ground_zero_ok ? "must be >= 0 in ground effect (the apex must stay above the ground)"
+                                                     : "must be > 0 in ground effect (the ground image divides h by sin alpha)");
   }
   for (std::size_t i = 0; i < c.flight.height_over_span.size(); ++i) {
     const double h = c.flight.height_over_span[i];
@@ -101,8 +109,6 @@ std::vector<ValidationIssue> validate(const Case& c) {
       if (!finite(d) || std::fabs(d) >= 90.0) bad(key + ".deflection_deg", "must be in (-90, 90) degrees");
   }
 
-  if (c.model.variant == Variant::reference)
-    bad("model.variant", "\"reference\" is not yet implemented (a later issue); use \"legacy\"");
   for (const auto& s : model_switches())
     if (c.model.*(s.member) && !s.implemented_when_true)
       bad("model." + std::string(s.key), "true is not yet implemented");

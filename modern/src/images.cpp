@@ -2,27 +2,43 @@
 #include "vlmfig/images.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace vlmfig {
 
 GroundPlane make_ground_plane(double height, double alpha_rad, bool exact) noexcept {
   GroundPlane g;
   g.alpha_rad = alpha_rad;
-  g.secdis = height / std::sin(alpha_rad);  // GEOM: SECDIS = HOVB/DSIN(ALPHA)
-  g.x_intersection = 1.0 + g.secdis;        // XSEC = 1.0 + SECDIS
+  g.height = height;
+  g.normal = {-std::sin(alpha_rad), 0.0, std::cos(alpha_rad)};
   g.exact = exact;
+  const double sa = std::sin(alpha_rad);
+  if (!exact || sa != 0.0) {
+    g.secdis = height / sa;             // GEOM: SECDIS = HOVB/DSIN(ALPHA)
+    g.x_intersection = 1.0 + g.secdis;  // XSEC = 1.0 + SECDIS
+  } else {
+    // alpha = 0: the ground is parallel to the chord line, no intersection.
+    g.secdis = std::numeric_limits<double>::infinity();
+    g.x_intersection = std::numeric_limits<double>::infinity();
+  }
   g.cos2a = std::cos(2.0 * alpha_rad);
   g.sin2a = std::sin(2.0 * alpha_rad);
   return g;
 }
 
+double height_above_ground(Vec3 p, const GroundPlane& g) noexcept {
+  // n . (p - p0) with p0 = (1, 0, 0) - h n.
+  return g.normal.x * (p.x - 1.0) + g.normal.y * p.y + g.normal.z * p.z + g.height;
+}
+
 Vec3 ground_map(Vec3 p, const GroundPlane& g) noexcept {
+  if (g.exact) {
+    const double d = height_above_ground(p, g);
+    return p - (2.0 * d) * g.normal;
+  }
   const double radius = (1.0 - p.x) + g.secdis;
   const double c2 = g.cos2a;
   const double s2 = g.sin2a;
-  if (g.exact) {
-    return {g.x_intersection - radius * c2 + p.z * s2, p.y, -radius * s2 - p.z * c2};
-  }
   // BIGSUB: QX=XSEC-RADIUS*DCOS(2.*ALPHA); QZ=-PIGW-RADIUS*DSIN(2.*ALPHA)*DCOS(2.*ALPHA)
   return {g.x_intersection - radius * c2, p.y, -p.z - radius * s2 * c2};
 }

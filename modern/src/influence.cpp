@@ -199,4 +199,47 @@ StationVelocities station_velocities(const Lattice& lat, const Wake& wake, const
   return out;
 }
 
+std::vector<Vec3> induced_velocities(const Lattice& lat, const Wake& wake, const ImageSet& images,
+                                     const Eigen::VectorXd& gamma, const WakeClosure& closure,
+                                     std::span<const Vec3> points, std::span<const int> exclude_strip) {
+  const int ns = lat.nspan;
+  const int nc = lat.nchord;
+  auto g = [&](int k, int i) { return gamma(static_cast<Eigen::Index>(lat.index(k, i))); };
+  std::vector<std::vector<Vec3>> lines_l, lines_r;
+  for (int i = 0; i < ns; ++i) {
+    lines_l.push_back(wing_line(lat, i, true));
+    lines_r.push_back(wing_line(lat, i, false));
+  }
+  std::vector<Vec3> out(points.size());
+  VLMFIG_PARALLEL_FOR
+  for (std::size_t q = 0; q < points.size(); ++q) {
+    const Vec3 p = points[q];
+    const int skip = q < exclude_strip.size() ? exclude_strip[q] : -1;
+    Vec3 v{};
+    for (int i = 0; i < ns; ++i) {
+      if (i == skip) continue;
+      for (int k = 0; k < nc; ++k) {
+        const std::size_t c = lat.index(k, i);
+        v += g(k, i) * imaged_segment_velocity({lat.left[c], lat.right[c]}, p, images, kWakeCutoffs);
+      }
+    }
+    for (int i = 0; i < ns; ++i) {
+      const auto& ll = lines_l[static_cast<std::size_t>(i)];
+      const auto& lr = lines_r[static_cast<std::size_t>(i)];
+      double cum = 0.0;
+      for (int m = 0; m < nc; ++m) {
+        cum += g(m, i);
+        const std::size_t mm = static_cast<std::size_t>(m);
+        v += cum * imaged_segment_velocity(leg(ll, mm), p, images, kWakeCutoffs);
+        v -= cum * imaged_segment_velocity(leg(lr, mm), p, images, kWakeCutoffs);
+      }
+      const std::size_t ii = static_cast<std::size_t>(i);
+      v += cum * wake_line_velocity(wake.left[ii], p, images, closure, kWakeCutoffs);
+      v -= cum * wake_line_velocity(wake.right[ii], p, images, closure, kWakeCutoffs);
+    }
+    out[q] = v;
+  }
+  return out;
+}
+
 }  // namespace vlmfig

@@ -7,11 +7,11 @@ namespace vlmfig {
 
 Loads compute_loads(const Lattice& lat, const PlanformGeometry& g, const Eigen::VectorXd& gamma,
                     std::span<const double> wi, double alpha_rad, const MomentReference& ref,
-                    const Model& m) {
+                    const Model& m, const UnitSolution* unit) {
   Loads out;
   const double ca = std::cos(alpha_rad);
   const double sa = std::sin(alpha_rad);
-  double clift = 0.0, totkp = 0.0, csuck = 0.0, ppit = 0.0, vpit = 0.0;
+  double clift = 0.0, totkp = 0.0, csuck = 0.0, ppit = 0.0, vpit = 0.0, kv_limit = 0.0;
   for (int j = 0; j < lat.nspan; ++j) {
     const std::size_t jj = static_cast<std::size_t>(j);
     const double weight = 4.0 * lat.strip_width[jj] / g.area;  // WEIGHT = 4.0*DELY/AIREA
@@ -35,21 +35,28 @@ Loads compute_loads(const Lattice& lat, const PlanformGeometry& g, const Eigen::
     s.width = lat.strip_width[jj];
     s.circulation = clispn;
     s.downwash = wi[jj];
-    s.kp = clispn * weight / sa;
+    const bool limit = unit && m.zero_alpha_limits && sa == 0.0;
+    double g1 = 0.0;
+    if (limit)
+      for (int l = 0; l < lat.nchord; ++l) g1 += unit->gamma(static_cast<Eigen::Index>(lat.index(l, j)));
+    s.kp = limit ? g1 * weight : clispn * weight / sa;
     s.cl_vortex = temvit * weight;
     out.strips.push_back(s);
     clift += cl_strip * weight;
     totkp = s.kp + totkp;
     csuck += temvit * weight;
     ppit += pp_strip * weight;
-    vpit += temvit * (ref.moment_x - aloss) / ref.chord * weight;
+    // Vortex normal force Cs of the strip acts at the leading edge (p. 31).
+    const double vforce = m.vortex_moment_from_normal_force ? clispn / std::sin(xwee) * (sa - wi[jj]) : temvit;
+    vpit += vforce * (ref.moment_x - aloss) / ref.chord * weight;
+    if (limit) kv_limit += g1 * (1.0 - unit->wi[jj]) / std::sin(xwee) * weight;
   }
   if (m.potential_moment_divided_by_chord) ppit /= ref.chord;
   out.CL_potential = clift;
   out.CL_vortex = csuck;
   out.CL = out.CL_vortex + out.CL_potential;
   out.Kp = totkp;
-  out.Kv = out.CL_vortex / (sa * sa * ca);
+  out.Kv = (unit && m.zero_alpha_limits && sa == 0.0) ? kv_limit : out.CL_vortex / (sa * sa * ca);
   out.CM_potential = ppit;
   out.CM_vortex = vpit;
   out.CM = vpit + ppit;

@@ -29,8 +29,19 @@ constexpr std::array kSwitches{
     ModelSwitch{"leading_edge_cranks_used", &Model::leading_edge_cranks_used,
                 "local LE position/angle honour the LE cranks (legacy: first segment everywhere)",
                 true},
-    ModelSwitch{"suction_downwash_at_leading_edge", &Model::suction_downwash_at_leading_edge,
-                "suction-analogy downwash at the leading edge (legacy: trailing-edge nodes)", false},
+    ModelSwitch{"suction_from_near_field_thrust", &Model::suction_from_near_field_thrust,
+                "suction-analogy thrust from the Kutta-Joukowski force on each bound vortex, velocity from all "
+                "vortices and images (legacy: downwash at the trailing-edge nodes, last bound vortex only)",
+                true},
+    ModelSwitch{"zero_alpha_limits", &Model::zero_alpha_limits,
+                "finite at alpha = 0: ground plane without h/sin a, Kp and Kv as limits (legacy: divides "
+                "by sin alpha)",
+                true},
+    ModelSwitch{"flat_wake_along_freestream", &Model::flat_wake_along_freestream,
+                "flat (and initial) wake along the free stream (legacy: in the chord plane)", true},
+    ModelSwitch{"vortex_moment_from_normal_force", &Model::vortex_moment_from_normal_force,
+                "vortex moment from the vortex normal force Cs (legacy: from the vortex lift Cs cos a)",
+                true},
     ModelSwitch{"wake_convergence_all_nodes", &Model::wake_convergence_all_nodes,
                 "wake converged when all node angles of one pass are below tolerance (legacy: sticky flags)",
                 true},
@@ -45,7 +56,8 @@ Model model_preset(Variant v) noexcept {
   Model m;
   m.variant = v;
   if (v == Variant::reference) {
-    for (const auto& s : kSwitches) m.*(s.member) = true;
+    for (const auto& s : kSwitches)
+      if (s.implemented_when_true) m.*(s.member) = true;
   }
   return m;
 }

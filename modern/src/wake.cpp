@@ -4,11 +4,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vlmfig/images.hpp"
+
 namespace vlmfig {
 
 std::string_view to_string(WakeModel m) noexcept { return m == WakeModel::flat ? "flat" : "relaxed"; }
 
-Wake make_flat_wake(const Lattice& lat, int nodes, double spacing) {
+Wake make_flat_wake(const Lattice& lat, int nodes, double spacing, double dz_dx) {
   Wake w;
   w.spacing = spacing;
   auto line = [&](Vec3 te) {
@@ -16,7 +18,8 @@ Wake make_flat_wake(const Lattice& lat, int nodes, double spacing) {
     l.te = te;
     for (int k = 1; k <= nodes + 1; ++k) {
       // XWVLLF(K,I)=XTEL(I)+WAKDEL*FLOAT(K)
-      const Vec3 p{te.x + spacing * static_cast<double>(k), te.y, te.z};
+      const Vec3 p{te.x + spacing * static_cast<double>(k), te.y,
+                   dz_dx == 0.0 ? te.z : te.z + dz_dx * spacing * static_cast<double>(k)};
       l.nodes.push_back(p);
       l.original.push_back(p);
     }
@@ -39,7 +42,8 @@ double mag(Vec3 v) { return std::pow(v.x * v.x + v.y * v.y + v.z * v.z, .5); }
 
 // One side of ZWAKEIN for node k (1-based) of `line`; returns the angle.
 double move_node(WakeLine& line, int k, Vec3 induced,
-                 double alpha, double wakdel, bool traced, const std::vector<Vec3>& old) {
+                 double alpha, double wakdel, bool traced, const std::vector<Vec3>& old,
+                 const TraceOptions& opt) {
   const std::size_t kk = static_cast<std::size_t>(k - 1);
   Vec3 vec1;
   if (traced) {
@@ -52,7 +56,24 @@ double move_node(WakeLine& line, int k, Vec3 induced,
   const double v1mag = mag(vec1);
   const double v2mag = mag(vec2);
   vec2 = {vec2.x / v2mag, vec2.y / v2mag, vec2.z / v2mag};
-  if (traced) {
+  if (traced && opt.arc_length) {
+    const Vec3 prev_new = k == 1 ? line.te : line.nodes[kk - 1];
+    Vec3 target = prev_new + wakdel * vec2;
+    if (opt.ground) {
+      const double hp = height_above_ground(prev_new, *opt.ground);
+      const double ht = height_above_ground(target, *opt.ground);
+      if (ht < 0.5 * hp) target += (0.5 * hp - ht) * opt.ground->normal;
+    }
+    Vec3 next = old[kk] + opt.relaxation * (target - old[kk]);
+    if (opt.ground) {
+      // The relaxed point lies between two points above the ground; keep
+      // the same margin relative to the (moved) upstream node.
+      const double hp = height_above_ground(prev_new, *opt.ground);
+      const double hn = height_above_ground(next, *opt.ground);
+      if (hn < 0.5 * hp) next += (0.5 * hp - hn) * opt.ground->normal;
+    }
+    line.nodes[kk] = next;
+  } else if (traced) {
     const Vec3 prev_new = k == 1 ? line.te : line.nodes[kk - 1];
     line.nodes[kk] = {prev_new.x + wakdel, prev_new.y + vec2.y * wakdel / vec2.x,
                       prev_new.z + vec2.z * wakdel / vec2.x};
@@ -60,14 +81,15 @@ double move_node(WakeLine& line, int k, Vec3 induced,
     const Vec3 o = line.original[kk];
     line.nodes[kk] = {o.x, o.y + vec2.y * wakdel / vec2.x, o.z + vec2.z * wakdel / vec2.x};
   }
-  const double check = (vec1.x * vec2.x + vec1.y * vec2.y + vec1.z * vec2.z) / v1mag;
+  double check = (vec1.x * vec2.x + vec1.y * vec2.y + vec1.z * vec2.z) / v1mag;
+  if (opt.arc_length) check = std::clamp(check, -1.0, 1.0);  // rounding above 1 is not an angle
   const double chek = std::fabs(1.0 - check);
   return chek < static_cast<double>(0.000000001f) ? 0.0 : std::acos(check);
 }
 }  // namespace
 
 bool WakeRelaxer::pass(Wake& wake, const StationVelocities& vel, double alpha_rad, bool traced,
-                       bool check, double& max_angle_rad, bool all_nodes) {
+                       bool check, double& max_angle_rad, bool all_nodes, const TraceOptions& trace) {
   max_angle_rad = 0.0;
   bool done = false;
   for (int i = 0; i < nspan_; ++i) {
@@ -76,9 +98,9 @@ bool WakeRelaxer::pass(Wake& wake, const StationVelocities& vel, double alpha_ra
     const std::vector<Vec3> old_right = wake.right[ii].nodes;
     for (int k = 1; k <= nodes1_; ++k) {
       const std::size_t l = static_cast<std::size_t>(k - 1);  // station point: TE or node k-1
-      const double tl = move_node(wake.left[ii], k, vel[ii][l], alpha_rad, wake.spacing, traced, old_left);
+      const double tl = move_node(wake.left[ii], k, vel[ii][l], alpha_rad, wake.spacing, traced, old_left, trace);
       const double tr =
-          move_node(wake.right[ii], k, vel[ii + 1][l], alpha_rad, wake.spacing, traced, old_right);
+          move_node(wake.right[ii], k, vel[ii + 1][l], alpha_rad, wake.spacing, traced, old_right, trace);
       max_angle_rad = std::max({max_angle_rad, std::fabs(tl), std::fabs(tr)});
       if (!check) continue;
       const std::size_t id = l + static_cast<std::size_t>(nodes1_) * ii;

@@ -9,6 +9,9 @@ add_executable(vlmfig_unit_tests
   writers_test.cpp
   analysis_test.cpp
   cli_test.cpp
+  surface_test.cpp
+  reference_physics_test.cpp
+  reference_variants_test.cpp
 )
 target_link_libraries(vlmfig_unit_tests PRIVATE vlmfig::vlmfig GTest::gtest_main)
 set(_w -Wall -Wextra -Wpedantic)

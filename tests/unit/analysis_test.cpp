@@ -16,6 +16,15 @@ namespace {
 // (issue contract); observed agreement is ~1e-14.
 constexpr double kPortTol = 1e-9;
 
+// These tests describe the legacy variant (the 1990 program): the case
+// default is the reference variant, so it is selected explicitly.
+Case legacy_case(std::string toml) {
+  const std::string tag = "[model]\n";
+  const auto at = toml.find(tag);
+  if (at == std::string::npos) return io::parse_case(toml + "\n[model]\nvariant = \"legacy\"\n");
+  toml.insert(at + tag.size(), "variant = \"legacy\"\n");
+  return io::parse_case(toml);
+}
 Case listed() { return io::read_case_file(VLMFIG_EXAMPLES_DIR "/listed_1990.toml"); }
 
 struct Expected {
@@ -48,7 +57,7 @@ TEST(AnalysisLegacy, ListedCaseMatchesFortranPort) {
 }
 
 TEST(AnalysisLegacy, FreeAirFlatMatchesFortranPort) {
-  const Case c = io::parse_case("[planform]\nleading_edge_sweep_deg = 65.0\n[flight]\nalpha_deg = 10.0\n"
+  const Case c = legacy_case("[planform]\nleading_edge_sweep_deg = 65.0\n[flight]\nalpha_deg = 10.0\n"
                                 "[wake]\nmodel = \"flat\"\n");
   const PointSolution s = solve_point(c, operating_points(c).at(0));
   expect_port(s.loads, {0.36173233929000481, 0.094352546188748998, 0.45608488547875381, -0.24045660428352028,
@@ -57,7 +66,7 @@ TEST(AnalysisLegacy, FreeAirFlatMatchesFortranPort) {
 }
 
 TEST(AnalysisLegacy, CrankedNotchedCroppedDihedralGroundMatchesFortranPort) {
-  const Case c = io::parse_case(R"(
+  const Case c = legacy_case(R"(
 [planform]
 leading_edge_sweep_deg = [75.0, 60.0]
 leading_edge_crank_y = [0.15]
@@ -81,7 +90,7 @@ chord = 0.7
 }
 
 TEST(AnalysisLegacy, LeadingAndTrailingEdgeFlapsMatchFortranPort) {
-  const Case c = io::parse_case(R"(
+  const Case c = legacy_case(R"(
 [lattice]
 chordwise = 4
 spanwise = 6
@@ -102,7 +111,7 @@ deflection_deg = -5.0
 }
 
 TEST(AnalysisLegacy, NotchedTrailingEdgeConvergedWakeMatchesFortranPort) {
-  const Case c = io::parse_case(R"(
+  const Case c = legacy_case(R"(
 [planform]
 leading_edge_sweep_deg = 60.0
 trailing_edge_sweep_deg = 15.0
@@ -124,7 +133,7 @@ height_over_span = 0.5
 TEST(Analysis, FlatFreeAirIsLinearInSinAlpha) {
   // Flat wake along x, no flaps: Gamma ~ sin(alpha), WI ~ sin(alpha), so Kp
   // and Kv do not depend on alpha (the suction analogy's premise).
-  Case c = io::parse_case("[wake]\nmodel = \"flat\"\n[flight]\nalpha_deg = [4.0, 27.0]\n");
+  Case c = legacy_case("[wake]\nmodel = \"flat\"\n[flight]\nalpha_deg = [4.0, 27.0]\n");
   const Result r = analyze(c);
   ASSERT_EQ(r.points.size(), 2u);
   // Only rounding differs between the two solves.
@@ -134,14 +143,14 @@ TEST(Analysis, FlatFreeAirIsLinearInSinAlpha) {
 
 TEST(Analysis, GroundEffectVanishesFarFromTheGround) {
   // Image influence decays like (b/h)^2..3: at h/b = 1e4 it is far below 1e-7.
-  const Case free = io::parse_case("[wake]\nmodel = \"flat\"\n[flight]\nalpha_deg = 12.0\n");
-  const Case far = io::parse_case("[wake]\nmodel = \"flat\"\n[flight]\nalpha_deg = 12.0\nheight_over_span = 1e4\n");
+  const Case free = legacy_case("[wake]\nmodel = \"flat\"\n[flight]\nalpha_deg = 12.0\n");
+  const Case far = legacy_case("[wake]\nmodel = \"flat\"\n[flight]\nalpha_deg = 12.0\nheight_over_span = 1e4\n");
   const Loads a = solve_point(free, operating_points(free)[0]).loads;
   const Loads b = solve_point(far, operating_points(far)[0]).loads;
   EXPECT_TRUE(near_rel(b.CL, a.CL, 1e-7));
   EXPECT_TRUE(near_rel(b.CM, a.CM, 1e-7));
   // Close to the ground the lift is larger (ground effect), as Fig. 3 of the report.
-  const Case near = io::parse_case("[wake]\nmodel = \"flat\"\n[flight]\nalpha_deg = 12.0\nheight_over_span = 0.1\n");
+  const Case near = legacy_case("[wake]\nmodel = \"flat\"\n[flight]\nalpha_deg = 12.0\nheight_over_span = 0.1\n");
   EXPECT_GT(solve_point(near, operating_points(near)[0]).loads.CL, a.CL);
 }
 
@@ -149,7 +158,7 @@ TEST(Analysis, SymmetricLoadingWithMirroredHalfWing) {
   // Root strip circulation must exceed the tip strip's for a delta wing;
   // the left-half image makes the centreline sidewash vanish, so the
   // relaxed wake's root line stays at y = 0.
-  const Case c = io::parse_case("[flight]\nalpha_deg = 15.0\n");
+  const Case c = legacy_case("[flight]\nalpha_deg = 15.0\n");
   const PointSolution s = solve_point(c, operating_points(c)[0]);
   EXPECT_GT(s.loads.strips.front().circulation, s.loads.strips.back().circulation);
   for (const Vec3& n : s.wake.left[0].nodes) EXPECT_NEAR(n.y, 0.0, 1e-14);  // symmetry: exact up to rounding
@@ -158,7 +167,7 @@ TEST(Analysis, SymmetricLoadingWithMirroredHalfWing) {
 TEST(Analysis, CosineSpacingAgreesWithUniformAtFineLattice) {
   // Both discretisations converge to the same potential lift; at 12 x 12
   // they agree to a few percent (5% bound).
-  const Case u = io::parse_case("[wake]\nmodel=\"flat\"\n[lattice]\nchordwise=12\nspanwise=12\n[flight]\nalpha_deg=10.0\n");
+  const Case u = legacy_case("[wake]\nmodel=\"flat\"\n[lattice]\nchordwise=12\nspanwise=12\n[flight]\nalpha_deg=10.0\n");
   Case k = u;
   k.lattice.spacing = Spacing::cosine;
   const double a = solve_point(u, operating_points(u)[0]).loads.CL_potential;
@@ -188,7 +197,7 @@ TEST(Analysis, AlphaDerivativeMatchesClosedFormOfConstantKpKv) {
   // Flat free air: CL = Kp sin a cos^2 a + Kv sin^2 a cos a with constant
   // Kp, Kv; d/da is analytic. Central difference with h = 0.5 deg has a
   // truncation error h^2/6 |f'''/f'| ~ 1.3e-5 * O(10): 5e-4 relative bound.
-  Case c = io::parse_case("[wake]\nmodel=\"flat\"\n[flight]\nalpha_deg=14.0\n[derivatives]\nalpha=true\n");
+  Case c = legacy_case("[wake]\nmodel=\"flat\"\n[flight]\nalpha_deg=14.0\n[derivatives]\nalpha=true\n");
   const Result r = analyze(c);
   const PointResult& p = r.points.at(0);
   const double a = 14.0 * std::numbers::pi / 180.0, kp = p.loads.Kp, kv = p.loads.Kv;
@@ -202,7 +211,7 @@ TEST(Analysis, LeadingEdgeFlapDownReducesLiftAtFixedAlpha) {
   // sin(alpha - atan(DZDX)) on those control points.
   const char* base = "[wake]\nmodel=\"flat\"\n[flight]\nalpha_deg=15.0\n[[flaps]]\nedge=\"leading\"\n"
                      "hinge=[[0.3,0.0],[1.0,0.3]]\ndeflection_deg=[0.0, 10.0]\n";
-  const Result r = analyze(io::parse_case(base));
+  const Result r = analyze(legacy_case(base));
   ASSERT_EQ(r.points.size(), 2u);
   EXPECT_LT(r.points[1].loads.CL_potential, r.points[0].loads.CL_potential);
 }
@@ -215,7 +224,7 @@ TEST(Analysis, InvalidOperatingPointIsAnError) {
 }
 
 TEST(Analysis, GeometrySummaryInCaseUnits) {
-  Case c = io::parse_case("[planform]\nroot_chord = 2.0\n");
+  Case c = legacy_case("[planform]\nroot_chord = 2.0\n");
   const GeometrySummary g = geometry_summary(c);
   const double t = std::tan(20.0 * std::numbers::pi / 180.0);
   EXPECT_TRUE(near_rel(g.span, 2 * 2 * t, 1e-13));
@@ -227,7 +236,7 @@ TEST(Analysis, FactorisationReuseGivesTheSameAnswer) {
   // analyze() reuses one factorisation for a free-air flat-wake alpha sweep;
   // solving each point from scratch must give the same numbers (only the
   // order of identical floating-point operations differs: none).
-  const Case c = io::parse_case("[wake]\nmodel=\"flat\"\n[flight]\nalpha_deg=[6.0, 13.0, 21.0]\n");
+  const Case c = legacy_case("[wake]\nmodel=\"flat\"\n[flight]\nalpha_deg=[6.0, 13.0, 21.0]\n");
   const Result r = analyze(c);
   const auto ops = operating_points(c);
   for (std::size_t i = 0; i < ops.size(); ++i) {
@@ -241,7 +250,7 @@ TEST(Analysis, ConvergenceSwitchAllNodes) {
   // The strict criterion (all nodes of one pass) can only take as many or
   // more iterations than the listing's sticky flags, and reports a
   // residual below tolerance when it converges.
-  Case c = io::parse_case("[planform]\nleading_edge_sweep_deg = 60.0\ntrailing_edge_sweep_deg = 15.0\n"
+  Case c = legacy_case("[planform]\nleading_edge_sweep_deg = 60.0\ntrailing_edge_sweep_deg = 15.0\n"
                           "[flight]\nalpha_deg = 12.0\nheight_over_span = 0.5\n");
   const WakeConvergence a = solve_point(c, operating_points(c)[0]).wake_record;
   c.model.wake_convergence_all_nodes = true;
@@ -282,7 +291,7 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(Analysis, TeNchordSwitchMatchesWhatIfBuild) {
-  Case c = io::parse_case(R"(
+  Case c = legacy_case(R"(
 [lattice]
 chordwise = 4
 spanwise = 6
@@ -311,21 +320,21 @@ TEST(Analysis, SemiInfiniteClosureIsTheLimitOfALongWake) {
   // runs along the free stream, not x: that tilt changes the wing downwash
   // by O(alpha) (2e-4 relative at 8 deg, ~3e-5 at 1 deg), hence alpha = 1
   // deg and a 1e-4 bound.
-  Case fin = io::parse_case("[wake]\nmodel=\"flat\"\nnodes=1\nnode_spacing=1000.0\n[flight]\nalpha_deg=1.0\n");
-  Case inf = io::parse_case("[wake]\nmodel=\"flat\"\nnodes=1\nnode_spacing=0.2\n[flight]\nalpha_deg=1.0\n"
+  Case fin = legacy_case("[wake]\nmodel=\"flat\"\nnodes=1\nnode_spacing=1000.0\n[flight]\nalpha_deg=1.0\n");
+  Case inf = legacy_case("[wake]\nmodel=\"flat\"\nnodes=1\nnode_spacing=0.2\n[flight]\nalpha_deg=1.0\n"
                             "[model]\nwake_semi_infinite=true\n");
   const double a = solve_point(fin, operating_points(fin)[0]).loads.CL_potential;
   const double b = solve_point(inf, operating_points(inf)[0]).loads.CL_potential;
   EXPECT_TRUE(near_rel(b, a, 1e-4));
   // ... while the 1990 finite wake of 0.4 c0 is clearly different.
-  Case shortw = io::parse_case("[wake]\nmodel=\"flat\"\nnodes=1\nnode_spacing=0.2\n[flight]\nalpha_deg=1.0\n");
+  Case shortw = legacy_case("[wake]\nmodel=\"flat\"\nnodes=1\nnode_spacing=0.2\n[flight]\nalpha_deg=1.0\n");
   EXPECT_FALSE(near_rel(solve_point(shortw, operating_points(shortw)[0]).loads.CL_potential, a, 1e-3));
 }
 
 TEST(Analysis, TracedWakeFollowsTheDownwashedStream) {
   // Traced wake in free air: each step rises by WAKDEL * (sin a + w)/(cos a + u);
   // the wing's downwash (w < 0 behind it) keeps the slope below tan(alpha).
-  Case c = io::parse_case("[flight]\nalpha_deg=10.0\n[model]\nwake_traced_node_to_node=true\n");
+  Case c = legacy_case("[flight]\nalpha_deg=10.0\n[model]\nwake_traced_node_to_node=true\n");
   const PointSolution s = solve_point(c, operating_points(c)[0]);
   const WakeLine& root = s.wake.left[0];
   Vec3 prev = root.te;

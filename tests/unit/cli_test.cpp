@@ -70,10 +70,43 @@ TEST(Cli, UnknownKeyExitsWithItsName) {
   EXPECT_NE(r.out.find("did you mean 'wake.nodes'"), std::string::npos) << r.out;
 }
 
-TEST(Cli, ReferenceVariantIsNotYetImplemented) {
-  const CliRun r = run_cli("run " + example("listed_1990.toml") + " --variant reference");
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.out.find("not yet implemented"), std::string::npos) << r.out;
+TEST(Cli, VariantOptionOverridesTheCaseFile) {
+  // listed_1990.toml says variant = "legacy"; --variant reference overrides it.
+  const CliRun r = run_cli("run " + example("listed_1990.toml") + " --variant reference --format json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(nlohmann::json::parse(r.out).at("variant"), "reference");
+  const CliRun l = run_cli("run " + example("listed_1990.toml") + " --format json");
+  ASSERT_EQ(l.status, 0) << l.out;
+  EXPECT_EQ(nlohmann::json::parse(l.out).at("variant"), "legacy");
+}
+
+TEST(Cli, UnwritableOutputIsRefusedBeforeComputing) {
+  const std::string bad = "/nonexistent-dir-vlmfig/out.json";
+  const CliRun r = run_cli("run " + example("listed_1990.toml") + " -o " + bad);
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("cannot write the output file " + bad), std::string::npos) << r.out;
+}
+
+TEST(Cli, OutputFileIsWrittenWholeAndNoTemporaryIsLeft) {
+  const auto dir = std::filesystem::temp_directory_path() / "vlmfig_cli_atomic";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto out = dir / "r.json";
+  std::ofstream(out) << "old";
+  const CliRun r = run_cli("run " + example("listed_1990.toml") + " -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::ifstream in(out);
+  const auto j = nlohmann::json::parse(in);  // the complete new file
+  EXPECT_EQ(j.at("schema"), "vlmfig-result/1");
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 1) << "a temporary file was left behind";
+  // A failing run (bad case) leaves the old file untouched.
+  const auto bad_case = temp_file("bad.toml", "[lattice]\nchordwise = 0\n");
+  const CliRun f = run_cli("run " + bad_case.string() + " -o " + out.string());
+  EXPECT_EQ(f.status, 2) << f.out;
+  std::ifstream again(out);
+  EXPECT_EQ(nlohmann::json::parse(again).at("schema"), "vlmfig-result/1");
 }
 
 TEST(Cli, FortranSolverAgreesWithModern) {

@@ -27,7 +27,7 @@ TEST(TomlReader, DefaultsAreThe1990Programs) {
   EXPECT_EQ(c.wake.tolerance_deg, 0.01);  // ZWAKEIN COD
   EXPECT_EQ(c.wake.max_iterations, 10);   // NCOUNT cap 19 -> 10 solves
   EXPECT_EQ(c.planform.root_chord, 1.0);
-  EXPECT_EQ(c.model.variant, Variant::legacy);
+  EXPECT_EQ(c.model.variant, Variant::reference);  // the default variant (docs/variants.md)
   EXPECT_TRUE(c.flight.height_over_span.empty());
 }
 
@@ -72,15 +72,19 @@ TEST(TomlReader, TypeAndRangeErrorsNameTheKey) {
   EXPECT_EQ(error_key("[lattice]\nchordwise = 2.5\n").rfind("lattice.chordwise |", 0), 0u);
   EXPECT_EQ(error_key("[lattice]\nspanwise = 0\n").rfind("lattice.spanwise |", 0), 0u);
   EXPECT_EQ(error_key("[wake]\nmodel = \"free\"\n").rfind("wake.model |", 0), 0u);
-  EXPECT_EQ(error_key("[flight]\nalpha_deg = 0\n").rfind("flight.alpha_deg[0] |", 0), 0u);
+  // alpha = 0 is outside the 1990 method only (QUIRKS.md Q2).
+  EXPECT_EQ(error_key("[flight]\nalpha_deg = 0\n[model]\nvariant = \"legacy\"\n").rfind("flight.alpha_deg[0] |", 0), 0u);
+  EXPECT_EQ(error_key("[flight]\nalpha_deg = 0\n"), "<no error>");
   EXPECT_EQ(error_key("[planform]\nleading_edge_sweep_deg = [70, 60]\n").rfind("planform.leading_edge_crank_y |", 0),
             0u);
   EXPECT_EQ(error_key("[[flaps]]\nedge = \"trailing\"\n").rfind("flaps[0].hinge |", 0), 0u);
   EXPECT_NE(error_key("[planform\n").find("TOML syntax error"), std::string::npos);
 }
 
-TEST(TomlReader, ReferenceVariantIsNotYetImplemented) {
-  const std::string e = error_key("[model]\nvariant = \"reference\"\n");
-  EXPECT_EQ(e.rfind("model.variant |", 0), 0u) << e;
-  EXPECT_NE(e.find("not yet implemented"), std::string::npos);
+TEST(TomlReader, ReferenceVariantSetsEveryImplementedSwitch) {
+  const Case c = parse_case("[model]\nvariant = \"reference\"\n");
+  EXPECT_EQ(c.model.variant, Variant::reference);
+  for (const auto& s : model_switches()) EXPECT_EQ(c.model.*(s.member), s.implemented_when_true) << s.key;
+  // A switch set back to the 1990 behaviour after the variant.
+  EXPECT_FALSE(parse_case("[model]\nvariant = \"reference\"\nexact_ground_image = false\n").model.exact_ground_image);
 }

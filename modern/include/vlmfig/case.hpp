@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "vlmfig/model.hpp"
+#include "vlmfig/surface_shape.hpp"
 
 namespace vlmfig {
 
@@ -82,7 +83,10 @@ struct Case {
   FlightOptions flight;
   ReferenceOptions reference;
   DerivativeOptions derivatives;
-  Model model;
+  SurfaceShape surface;  // camber and twist ([surface]); planar by default
+  // Default: the reference variant (docs/variants.md); the 1990 program is
+  // model_preset(Variant::legacy).
+  Model model = model_preset(Variant::reference);
 };
 
 // One operating point of a sweep.

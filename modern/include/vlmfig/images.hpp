@@ -13,6 +13,11 @@
 //                                 z' = -R sin 2a - z cos 2a
 // with R = (1 - x) + SECDIS, SECDIS = h / sin a, XSEC = 1 + SECDIS
 // (lengths in root chords, root trailing edge at x = 1).
+// The exact mirror is evaluated without SECDIS (QUIRKS.md Q2: finite at
+// alpha = 0): with the ground normal n = (-sin a, 0, cos a) (pointing up,
+// away from the ground) and the ground point p0 = (1, 0, 0) - h n below the
+// root trailing edge,  p' = p - 2 (n . (p - p0)) n.  Both forms are the same
+// reflection for sin a != 0 (images_test, reference_ground_test).
 #pragma once
 
 #include <array>
@@ -30,7 +35,12 @@ struct GroundPlane {
   bool exact = false;           // true: exact mirror; false: listing formula
   double cos2a = 1.0;           // DCOS(2.*ALPHA), evaluated once
   double sin2a = 0.0;           // DSIN(2.*ALPHA)
+  double height = 0.0;          // h: distance of the root TE from the ground
+  Vec3 normal{0.0, 0.0, 1.0};   // unit ground normal, pointing away from the ground
 };
+
+// Signed distance of p from the ground plane (positive on the wing's side).
+double height_above_ground(Vec3 p, const GroundPlane& g) noexcept;
 
 // Height h (root chords) is measured at the root trailing edge (x = 1).
 GroundPlane make_ground_plane(double height, double alpha_rad, bool exact) noexcept;

@@ -57,4 +57,13 @@ StationVelocities station_velocities(const Lattice& lat, const Wake& wake, const
                                      const Eigen::VectorXd& gamma, bool all_bound_vortices,
                                      const WakeClosure& closure);
 
+// Induced velocity (no freestream) at arbitrary points from every segment
+// and image with its circulation (all bound vortices), except the bound
+// vortices (real, mirrored and ground images) of strip exclude_strip[q] for
+// point q (-1: exclude none). Used by the reference suction analogy
+// (Model::suction_from_near_field_thrust) at the strips' leading edges.
+std::vector<Vec3> induced_velocities(const Lattice& lat, const Wake& wake, const ImageSet& images,
+                                     const Eigen::VectorXd& gamma, const WakeClosure& closure,
+                                     std::span<const Vec3> points, std::span<const int> exclude_strip);
+
 }  // namespace vlmfig

@@ -11,6 +11,22 @@
 //   CM_v = sum_j WEIGHT_j G_j cos a / sin(XWEE_j) (sin a - WI_j) (CMOM - ALOSS_j) / CBAR
 // with G_j = sum_L Gamma(L, j) and WI_j = -(w_j + w_{j+1})/2 from the
 // induced z-velocity at the trailing-edge points of lines j and j+1.
+//
+// Reference variant (docs/variants.md, Model::suction_from_near_field_thrust):
+// the chordwise force on a thin plate is the leading-edge suction, so the
+// strip's thrust is the chordwise Kutta-Joukowski force on its bound
+// vortices, T_j = sum_k Gamma_kj (sin a + w_kj), w_kj the induced z velocity
+// at the midpoint of bound vortex (k, j) from every vortex and image. Written
+// in the report's form (eqs. 2.26-2.27) G_j (sin a - WI_j) with the
+// Gamma-weighted mean downwash WI_j = -sum_k Gamma_kj w_kj / G_j. Summed over
+// the wing T = L a - D_i (near field); slender theory C_T = pi A a^2 / 4.
+// For a 2-D plate it is the exact suction pi c a^2 (the bound-bound
+// interactions cancel in pairs). Options:
+//   Model::vortex_moment_from_normal_force: CM_v from Cs (not Cs cos a);
+//   Model::zero_alpha_limits: at sin a = 0, Kp = sum WEIGHT_j G1_j and
+//   Kv = sum_j WEIGHT_j G1_j (1 - WI1_j) / sin(XWEE_j), from the solution
+//   (G1, WI1) of the unit right-hand side d(rhs)/d(alpha) (the limits of
+//   the ratios for an uncambered wing).
 #pragma once
 
 #include <Eigen/Dense>
@@ -49,9 +65,16 @@ struct MomentReference {
   double chord = 1.0;     // CBAR, root chords
 };
 
-// `wi` has one entry per strip.
+// Linearised solution for the alpha = 0 limits of Kp and Kv.
+struct UnitSolution {
+  Eigen::VectorXd gamma;   // solves A gamma = d(rhs)/d(alpha)
+  std::vector<double> wi;  // its WI per strip
+};
+
+// `wi` has one entry per strip. `unit` is used only for Kp, Kv at sin a = 0
+// with Model::zero_alpha_limits.
 Loads compute_loads(const Lattice& lat, const PlanformGeometry& g, const Eigen::VectorXd& gamma,
                     std::span<const double> wi, double alpha_rad, const MomentReference& ref,
-                    const Model& m);
+                    const Model& m, const UnitSolution* unit = nullptr);
 
 }  // namespace vlmfig

@@ -2,8 +2,9 @@
 //
 // Every switch is named after the *corrected* behaviour; `false` reproduces
 // TOO.FOR (NASA CR-185572, App. B). The `legacy` preset therefore has all
-// switches false ("all quirks on"). The `reference` variant (all switches
-// true) is a later issue and is rejected by validate() until it lands.
+// switches false ("all quirks on"). The `reference` variant sets every
+// implemented switch true (docs/variants.md); it is the default of Case and
+// of the TOML reader.
 #pragma once
 
 #include <span>
@@ -43,9 +44,22 @@ struct Model {
   // Q12. FOUND: (CRAN(1)-CORE) .LT. 1e-7 is always true, so the first LE segment
   // is used for every y (chords, suction angle XWEE, ALOSS).
   bool leading_edge_cranks_used = false;
-  // Q6. VORTEX: suction-analogy downwash WI taken at the trailing-edge nodes;
-  // true: at the leading edge (not yet implemented).
-  bool suction_downwash_at_leading_edge = false;
+  // Q6. VORTEX: suction-analogy downwash WI taken at the trailing-edge nodes
+  // from the phase-2 sums; true: the strip's leading-edge thrust is the
+  // chordwise Kutta-Joukowski force on its bound vortices with the velocity
+  // induced at their midpoints by every vortex and image (loads.hpp).
+  bool suction_from_near_field_thrust = false;
+  // Q2. SECDIS = h/sin a, Kp = sum/sin a, Kv = CLv/(sin^2 a cos a): alpha = 0
+  // is a division by zero. true: ground plane without SECDIS; Kp and Kv at
+  // alpha = 0 from the linearised (unit sin alpha) solution; alpha = 0 valid.
+  bool zero_alpha_limits = false;
+  // Q4 (flat part). The flat wake (and the start of the relaxation) lies in
+  // the chord plane; true: along the free stream (parallel to the ground).
+  bool flat_wake_along_freestream = false;
+  // Q19. VORTEX/VPITCH: the vortex moment uses the vortex LIFT (Cs cos a) as
+  // force; true: the vortex normal force Cs (as the potential moment uses
+  // CN = CL/cos a, report eq. 2.31).
+  bool vortex_moment_from_normal_force = false;
   // Q10. ZWAKEIN: sticky per-node flags, NODER tested only when NODEL
   // passed, the sum only when the last node passed; true: converged when
   // every node's angle in the same pass is below the tolerance.

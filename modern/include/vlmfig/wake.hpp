@@ -30,8 +30,28 @@ struct Wake {
   double spacing = 0.2;         // WAKDEL
 };
 
-// ZWAKEIN, NCOUNT = 0.
-Wake make_flat_wake(const Lattice& lat, int nodes, double spacing);
+// ZWAKEIN, NCOUNT = 0: nodes at x_TE + spacing*k in the chord plane, or
+// (dz_dx != 0, Model::flat_wake_along_freestream) rising with slope dz_dx
+// = tan(alpha): along the free stream, parallel to the ground.
+Wake make_flat_wake(const Lattice& lat, int nodes, double spacing, double dz_dx = 0.0);
+
+struct GroundPlane;
+
+// Options of the reference (traced) relaxation; ignored by the listing's
+// one-step displacement.
+struct TraceOptions {
+  // Node k = node k-1 + relaxation-weighted step of length `spacing` along
+  // the local velocity direction (arc-length steps: no division by the x
+  // velocity, so reversed or vertical local flow cannot blow a node away).
+  bool arc_length = false;
+  // Under-relaxation: new = old + relaxation * (traced - old).
+  double relaxation = 1.0;
+  // Ground plane: a traced node may not come closer to the ground than
+  // half the height of the node upstream of it (the image system makes the
+  // ground a stream surface, so a streamline can only approach it
+  // asymptotically; the finite step can overshoot).
+  const GroundPlane* ground = nullptr;
+};
 
 // Induced velocity (no freestream) at station j, point l.
 using StationVelocities = std::vector<std::vector<Vec3>>;
@@ -54,7 +74,7 @@ class WakeRelaxer {
   // test passes in this pass (all sticky flags set, tested at the last node).
   // all_nodes: Model::wake_convergence_all_nodes.
   bool pass(Wake& wake, const StationVelocities& vel, double alpha_rad, bool traced, bool check,
-            double& max_angle_rad, bool all_nodes = false);
+            double& max_angle_rad, bool all_nodes = false, const TraceOptions& trace = {});
 
  private:
   int nspan_;

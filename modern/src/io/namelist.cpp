@@ -39,6 +39,10 @@ std::string write_namelist(const Case& c, const OperatingPoint& op) {
   for (const auto& s : model_switches())
     if (c.model.*(s.member))
       throw std::invalid_argument("model." + std::string(s.key) + ": the Fortran port has only the legacy behaviour");
+  if (!c.surface.empty())
+    throw std::invalid_argument(
+        "surface: the Fortran port takes camber and twist only through ZWINGIN/SLOPE, which the listing switches "
+        "off; cambered or twisted cases run in the modern solver only");
   if (c.lattice.spacing != Spacing::uniform)
     throw std::invalid_argument("lattice.spacing: the Fortran port has uniform spacing only");
   if (c.lattice.chordwise > 10) throw std::invalid_argument("lattice.chordwise: the Fortran port allows at most 10");

@@ -180,6 +180,24 @@ void read_derivatives(const toml::table& t, DerivativeOptions& d) {
   }
 }
 
+void read_surface(const toml::table& t, SurfaceShape& sh) {
+  const std::string s = "surface";
+  check_keys(t, s, {"camber_ratio", "twist_tip_deg", "table_xi", "table_eta", "table_z"});
+  for (auto&& [k, v] : t) {
+    const std::string key = join(s, k.str());
+    if (k == "camber_ratio") sh.camber_ratio = get_number(v, key);
+    else if (k == "twist_tip_deg") sh.twist_tip_deg = get_number(v, key);
+    else if (k == "table_xi") sh.table_xi = get_numbers(v, key);
+    else if (k == "table_eta") sh.table_eta = get_numbers(v, key);
+    else if (k == "table_z") {
+      const toml::array* rows = v.as_array();
+      if (!rows) throw CaseError(key, "must be an array of rows, one per table_eta value");
+      for (std::size_t j = 0; j < rows->size(); ++j)
+        sh.table_z.push_back(get_numbers(*rows->get(j), key + "[" + std::to_string(j) + "]"));
+    }
+  }
+}
+
 void read_model(const toml::table& t, Model& m) {
   const std::string s = "model";
   std::vector<std::string> allowed{"variant"};
@@ -336,7 +354,8 @@ Case parse_case(std::string_view text, std::string_view source_name) {
     throw CaseError("", "the case file holds no keys (an empty file?); a case needs at least one table such as "
                         "[planform] or [flight]");
   Case c;
-  check_keys(root, "", {"title", "planform", "lattice", "wake", "flight", "reference", "model", "derivatives", "flaps"});
+  check_keys(root, "",
+             {"title", "planform", "lattice", "wake", "flight", "reference", "model", "derivatives", "flaps", "surface"});
   if (const toml::node* n = root.get("title")) c.title = get_string(*n, "title");
   if (const toml::node* n = root.get("planform")) read_planform(get_table(*n, "planform"), c.planform);
   if (const toml::node* n = root.get("lattice")) read_lattice(get_table(*n, "lattice"), c.lattice);
@@ -345,6 +364,7 @@ Case parse_case(std::string_view text, std::string_view source_name) {
   if (const toml::node* n = root.get("reference")) read_reference(get_table(*n, "reference"), c.reference);
   if (const toml::node* n = root.get("derivatives")) read_derivatives(get_table(*n, "derivatives"), c.derivatives);
   if (const toml::node* n = root.get("model")) read_model(get_table(*n, "model"), c.model);
+  if (const toml::node* n = root.get("surface")) read_surface(get_table(*n, "surface"), c.surface);
   if (const toml::node* n = root.get("flaps")) {
     const toml::array* a = n->as_array();
     if (!a) throw CaseError("flaps", "must be an array of tables ([[flaps]])");

@@ -1,0 +1,81 @@
+// report/validation.hpp - comparison of the engines with each data set.
+//
+// Experiments (kind "experiment", pointed deltas, CL vs alpha): every row is
+// run at its own alpha on the DATA.FOR lattice (5 x 4, 10 wake nodes,
+// relaxed wake = VLM-FIG's normal mode) and, as a lattice-sensitivity row,
+// on the port's largest lattice (10 x 9). Per-point tolerance
+//   tol = CL_abs + |dCL/dalpha|_data * alpha_deg_abs + kExperimentAllowance * |CL|
+// (data uncertainty from the data set's [uncertainty], model allowance
+// stated in kExperimentAllowanceReason).
+// Peer programs (VLM-SA, AVL): code-to-code, same lattice as the peer where
+// the engine allows it, flat wake, tol = stated uncertainty + allowance.
+// Closed form: the rows that are meaningful for a finite lattice.
+// Rows matched by [[report_separately]] are compared but counted apart;
+// [[exclude]] rows are listed with the rule that dropped them.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "vlmfig/report/dataset.hpp"
+#include "vlmfig/report/sim.hpp"
+
+namespace vlmfig::report {
+
+inline constexpr double kExperimentAllowance = 0.05;
+inline constexpr const char* kExperimentAllowanceReason =
+    "5 % of CL: the 5 x 4 lattice's potential slope is 2.7 % above AVL's converged 20 x 20 value "
+    "(validation_data/avl_3p40_delta70: 1.7858 vs 1.7388 per rad for the same lattice type), and "
+    "the suction-analogy Kv moves 1-2 % with the lattice in VLM-SA (validation_data/vlmsa_vlmpc_delta); "
+    "together about 5 % (project choice). The suction analogy is an attached-vortex model, so points "
+    "past vortex migration/breakdown are reported separately, not covered by this allowance.";
+inline constexpr double kPeerAllowanceKp = 0.03;
+inline constexpr double kPeerAllowanceOther = 0.05;
+inline constexpr const char* kPeerAllowanceReason =
+    "code-to-code allowance (project choice): 3 % on Kp / CL_alpha (lattice and wake-length differences: "
+    "AVL's 5 x 4 vs 20 x 20 slope differs 2.7 %; the 1990 wake ends 2.2 c0 behind the TE, QUIRKS.md Q4); "
+    "5 % on Kv, CL, CM and ratios (suction-analogy implementations differ in where the induced angle is "
+    "taken, QUIRKS.md Q5/Q6; CM arms differ, Q7). Added to the data set's stated uncertainty.";
+
+struct ComparedPoint {
+  std::string group;  // statistics group (series id or quantity)
+  std::string label;  // row description
+  double x = 0.0;     // alpha or aspect ratio (the independent variable)
+  double data = 0.0, model = 0.0, tol = 0.0;
+  bool separate = false;
+  std::string separate_rule;  // reason index text when separate
+  bool ok = false;            // model computed
+};
+
+struct Stats {
+  int n = 0;
+  double rms = 0.0, max_abs = 0.0, bias = 0.0, max_rel = 0.0;
+  double xmin = 0.0, xmax = 0.0;
+  int within = 0;
+};
+Stats stats(const std::vector<const ComparedPoint*>& pts);
+
+struct EngineRun {
+  Engine engine = Engine::legacy;
+  std::string setup;  // e.g. "5 x 4, relaxed wake (as listed)"
+  bool available = true;
+  std::string note;  // why not available / not run
+  std::vector<ComparedPoint> points;
+};
+
+struct DataSetComparison {
+  const DataSet* ds = nullptr;
+  std::string method;     // how it is compared
+  std::string tolerance;  // how the tolerance is built
+  std::string x_name = "alpha (deg)";
+  std::string not_compared;  // non-empty: why no numeric comparison
+  int rows = 0, excluded = 0, separate = 0;
+  std::vector<int> excluded_by_rule, separate_by_rule;
+  std::vector<EngineRun> runs;
+};
+
+// Pure in the Runner: call once with runner.set_collect(true), run_pending(),
+// then again to get the numbers.
+DataSetComparison compare_dataset(const DataSet& ds, Runner& runner);
+
+}  // namespace vlmfig::report

@@ -1,0 +1,522 @@
+// report/validation.cpp - engines vs data sets (see validation.hpp).
+#include "vlmfig/report/validation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+#include <regex>
+#include <set>
+
+namespace vlmfig::report {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+const std::vector<Engine> kEngines = {Engine::port, Engine::legacy, Engine::reference};
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+// Which engines can run a Spec; empty string = can run.
+std::string cannot_run(Engine e, const Spec& s, const Runner& r) {
+  if (e == Engine::reference && !reference_available())
+    return "not available: " + reference_unavailable_reason();
+  if (e == Engine::port) {
+    if (!r.available(Engine::port)) return "not available: " + r.legacy_exe().string() + " not found";
+    if (s.chordwise > 10 || s.spanwise > 9 || s.spacing != Spacing::uniform || s.wake_nodes > 19)
+      return "outside the port's limits (BLOK.FOR arrays: 10 x 9 panels, 19 wake nodes; uniform spacing only)";
+  }
+  return {};
+}
+
+struct Lat {
+  int nc = 5, ns = 4;
+  Spacing sp = Spacing::uniform;
+};
+Lat parse_lattice(const std::string& text) {
+  Lat l;
+  std::smatch m;
+  static const std::regex re("([0-9]+)\\s*x\\s*([0-9]+)");
+  if (std::regex_search(text, m, re)) {
+    l.nc = std::stoi(m[1]);
+    l.ns = std::stoi(m[2]);
+  }
+  if (text.find("cosine") != std::string::npos) l.sp = Spacing::cosine;
+  return l;
+}
+
+std::string column_with_quantity(const DataSet& ds, const std::string& q) {
+  for (const auto& c : ds.columns) {
+    auto it = ds.column_meta.find(c);
+    if (it != ds.column_meta.end() && cell(it->second, "quantity") == q) return c;
+  }
+  return {};
+}
+
+double unc(const DataSet& ds, const std::string& q, double value) {
+  double t = 0.0;
+  if (auto it = ds.uncertainty.find(q + "_abs"); it != ds.uncertainty.end()) t += it->second;
+  if (auto it = ds.uncertainty.find(q + "_rel"); it != ds.uncertainty.end()) t += it->second * std::fabs(value);
+  return t;
+}
+
+std::string rule_text(const DataSet& ds, const RowClass& rc) {
+  if (rc.status != RowStatus::separate) return {};
+  return "report_separately #" + std::to_string(rc.rule + 1) + " (" + describe(ds.report_separately[rc.rule].when) + ")";
+}
+
+void count_rules(const DataSet& ds, const std::vector<RowClass>& cls, DataSetComparison& out) {
+  out.rows = static_cast<int>(ds.rows.size());
+  out.excluded_by_rule.assign(ds.exclude.size(), 0);
+  out.separate_by_rule.assign(ds.report_separately.size(), 0);
+  for (const auto& rc : cls) {
+    if (rc.status == RowStatus::excluded) {
+      ++out.excluded;
+      ++out.excluded_by_rule[rc.rule];
+    } else if (rc.status == RowStatus::separate) {
+      ++out.separate;
+      ++out.separate_by_rule[rc.rule];
+    }
+  }
+}
+
+// ---------------------------------------------------------------- experiment
+bool is_cl_alpha_experiment(const DataSet& ds) {
+  return ds.kind == "experiment" && ds.geometry.count("planform") && ds.geometry.at("planform") == "pointed_delta" &&
+         !column_with_quantity(ds, "alpha_deg").empty() && !column_with_quantity(ds, "CL").empty() &&
+         !column_with_quantity(ds, "aspect_ratio").empty();
+}
+
+void compare_experiment(const DataSet& ds, const std::vector<RowClass>& cls, Runner& runner, DataSetComparison& out) {
+  const std::string ca = column_with_quantity(ds, "alpha_deg"), ccl = column_with_quantity(ds, "CL"),
+                    car = column_with_quantity(ds, "aspect_ratio");
+  const double cl_abs = unc(ds, "CL", 0.0), a_abs = unc(ds, "alpha_deg", 0.0);
+  out.method = "CL(alpha) of each row at its own alpha, pointed delta of the row's aspect ratio (tan sweep = 4/A), "
+               "free air, relaxed wake (VLM-FIG's normal mode), moments about the apex";
+  out.tolerance = "tol = CL_abs (" + fmt("%.3g", cl_abs) + ") + |dCL/dalpha|_data x alpha_abs (" + fmt("%.3g", a_abs) +
+                  " deg; slope from neighbouring points of the same series) + " + fmt("%.0f", kExperimentAllowance * 100) +
+                  " % of CL (model allowance: " + kExperimentAllowanceReason + ")";
+  // Local data slope per row, within its first series (or its aspect ratio).
+  std::map<std::string, std::vector<std::size_t>> groups;
+  auto group_of = [&](std::size_t r) {
+    if (!cls[r].series.empty()) return ds.series[cls[r].series.front()].id;
+    return "A=" + cell(ds.rows[r], car);
+  };
+  std::map<double, std::set<double>> alphas;  // A -> alphas
+  for (std::size_t r = 0; r < ds.rows.size(); ++r) {
+    if (cls[r].status == RowStatus::excluded) continue;
+    const auto a = number(ds.rows[r], ca), A = number(ds.rows[r], car);
+    if (!a || !A || *a == 0.0) continue;
+    groups[group_of(r)].push_back(r);
+    alphas[*A].insert(*a);
+  }
+  std::map<std::size_t, double> slope;
+  for (auto& [g, idx] : groups) {
+    std::sort(idx.begin(), idx.end(), [&](std::size_t p, std::size_t q) {
+      return *number(ds.rows[p], ca) < *number(ds.rows[q], ca);
+    });
+    for (std::size_t k = 0; k < idx.size(); ++k) {
+      const std::size_t lo = k == 0 ? k : k - 1, hi = k + 1 < idx.size() ? k + 1 : k;
+      const double da = *number(ds.rows[idx[hi]], ca) - *number(ds.rows[idx[lo]], ca);
+      slope[idx[k]] = da > 0 ? (*number(ds.rows[idx[hi]], ccl) - *number(ds.rows[idx[lo]], ccl)) / da : 0.05;
+    }
+  }
+  struct Setup {
+    int nc, ns;
+    std::string text;
+    bool port;
+  };
+  const std::vector<Setup> setups = {
+      {5, 4, "5 x 4, 10 wake nodes x 0.2 c0, relaxed (as listed in PANEL.FOR)", true},
+      {10, 9, "10 x 9 (the port's largest lattice), 10 wake nodes x 0.2 c0, relaxed", false}};
+  for (const auto& su : setups) {
+    for (Engine e : kEngines) {
+      EngineRun run;
+      run.engine = e;
+      run.setup = su.text;
+      if (e == Engine::port && !su.port) {
+        run.available = false;
+        run.note = "not run on this lattice (slow; the port equals the legacy variant to 1e-9, see the cross-check)";
+        out.runs.push_back(run);
+        continue;
+      }
+      std::map<double, Spec> specs;
+      for (const auto& [A, as] : alphas) {
+        Spec s;
+        s.le_sweep_deg = delta_sweep_deg(A);
+        s.chordwise = su.nc;
+        s.spanwise = su.ns;
+        s.alpha_deg.assign(as.begin(), as.end());
+        specs[A] = s;
+      }
+      if (!specs.empty()) run.note = cannot_run(e, specs.begin()->second, runner);
+      run.available = run.note.empty();
+      if (run.available) {
+        for (std::size_t r = 0; r < ds.rows.size(); ++r) {
+          if (cls[r].status == RowStatus::excluded) continue;
+          const auto a = number(ds.rows[r], ca), A = number(ds.rows[r], car), cl = number(ds.rows[r], ccl);
+          if (!a || !A || !cl || *a == 0.0) continue;
+          const Spec& s = specs[*A];
+          const auto& res = runner.get(e, s);
+          const auto pos = std::lower_bound(s.alpha_deg.begin(), s.alpha_deg.end(), *a) - s.alpha_deg.begin();
+          ComparedPoint p;
+          p.group = group_of(r);
+          p.label = "A=" + cell(ds.rows[r], car) + " alpha=" + fmt("%.2f", *a);
+          p.x = *a;
+          p.data = *cl;
+          p.ok = res[pos].ok;
+          p.model = res[pos].loads.CL;
+          p.tol = cl_abs + std::fabs(slope[r]) * a_abs + kExperimentAllowance * std::fabs(*cl);
+          p.separate = cls[r].status == RowStatus::separate;
+          p.separate_rule = rule_text(ds, cls[r]);
+          run.points.push_back(p);
+        }
+      }
+      out.runs.push_back(run);
+    }
+  }
+}
+
+// ------------------------------------------------------------ peer, wide (VLM-SA)
+bool is_wide_delta_peer(const DataSet& ds) {
+  return ds.kind == "peer_program" && ds.layout == "wide" && ds.geometry.count("planform") &&
+         ds.geometry.at("planform") == "pointed_delta" && !column_with_quantity(ds, "aspect_ratio").empty();
+}
+
+double peer_allowance(const std::string& q) {
+  return (q == "Kp" || q == "CL_alpha_per_rad") ? kPeerAllowanceKp : kPeerAllowanceOther;
+}
+
+void compare_wide_peer(const DataSet& ds, const std::vector<RowClass>& cls, Runner& runner, DataSetComparison& out) {
+  const std::string car = column_with_quantity(ds, "aspect_ratio");
+  const std::string csw = column_with_quantity(ds, "leading_edge_sweep_deg");
+  const bool flat = ds.conditions.count("wake") && ds.conditions.at("wake").rfind("flat", 0) == 0;
+  out.x_name = "A";
+  out.method = std::string("each row's wing and lattice (column 'lattice'), free air, ") +
+               (flat ? "flat wake (as the peer)" : "relaxed wake") +
+               "; Kp and Kv at alpha = 10 deg (flat wake: independent of alpha), CL and CM(apex) at the column's alpha";
+  out.tolerance = "tol = the data set's stated uncertainty + " + std::string(kPeerAllowanceReason);
+  struct Col {
+    std::string name, q;
+    double alpha;
+  };
+  std::vector<Col> cols;
+  for (const auto& c : ds.columns) {
+    static const std::map<std::string, std::string> none;
+    const auto mit = ds.column_meta.find(c);
+    const auto& m = mit == ds.column_meta.end() ? none : mit->second;
+    const std::string q = cell(m, "quantity");
+    if (cell(m, "role") != "dependent") continue;
+    if (q != "Kp" && q != "Kv" && q != "CL" && q != "CM_apex") continue;
+    const auto a = number(m, "alpha_deg");
+    cols.push_back({c, q, a ? *a : 10.0});
+  }
+  for (Engine e : kEngines) {
+    EngineRun run;
+    run.engine = e;
+    run.setup = "lattice of each row; 10 wake nodes x 0.2 c0";
+    std::string why;
+    for (std::size_t r = 0; r < ds.rows.size(); ++r) {
+      if (cls[r].status == RowStatus::excluded) continue;
+      const auto A = number(ds.rows[r], car);
+      if (!A) continue;
+      const Lat l = parse_lattice(cell(ds.rows[r], "lattice"));
+      for (const auto& col : cols) {
+        const auto d = number(ds.rows[r], col.name);
+        if (!d) continue;
+        Spec s;
+        const auto sw = csw.empty() ? std::nullopt : number(ds.rows[r], csw);
+        s.le_sweep_deg = sw ? *sw : delta_sweep_deg(*A);
+        s.chordwise = l.nc;
+        s.spanwise = l.ns;
+        s.spacing = l.sp;
+        s.wake = flat ? WakeModel::flat : WakeModel::relaxed;
+        s.alpha_deg = {col.alpha};
+        std::string no = cannot_run(e, s, runner);
+        if (no.empty() && s.chordwise * s.spanwise > 400)
+          no = "lattices above 400 panels not run (report generation time; VLM-SA's own 20 x 50 vs 10 x 20 "
+               "spread is in its data)";
+        if (!no.empty()) {
+          why = no;
+          continue;
+        }
+        const auto& res = runner.get(e, s);
+        ComparedPoint p;
+        p.group = col.q + (col.q == "CL" || col.q == "CM_apex" ? " alpha " + fmt("%g", col.alpha) : "") + " (" +
+                  cell(ds.rows[r], "lattice") + ")";
+        p.label = "A=" + cell(ds.rows[r], car) + " " + col.name;
+        p.x = *A;
+        p.data = *d;
+        p.ok = res[0].ok;
+        const Loads& L = res[0].loads;
+        p.model = col.q == "Kp" ? L.Kp : col.q == "Kv" ? L.Kv : col.q == "CL" ? L.CL : L.CM;
+        p.tol = unc(ds, col.q, *d) + peer_allowance(col.q) * std::fabs(*d);
+        p.separate = cls[r].status == RowStatus::separate;
+        p.separate_rule = rule_text(ds, cls[r]);
+        run.points.push_back(p);
+      }
+    }
+    if (run.points.empty()) {
+      run.available = false;
+      run.note = why.empty() ? "no comparable rows" : why;
+    } else if (!why.empty()) {
+      run.note = "some rows not run: " + why;
+    }
+    out.runs.push_back(run);
+  }
+}
+
+// ------------------------------------------------------------ peer, long (AVL)
+bool is_long_peer(const DataSet& ds) {
+  return ds.kind == "peer_program" && ds.layout == "long" && !ds.quantity_column.empty() &&
+         !ds.value_column.empty() && std::find(ds.columns.begin(), ds.columns.end(), "alpha_deg") != ds.columns.end();
+}
+
+void compare_long_peer(const DataSet& ds, const std::vector<RowClass>& cls, Runner& runner, DataSetComparison& out) {
+  const double sweep = [&] {
+    auto it = ds.geometry.find("leading_edge_sweep_deg");
+    if (it != ds.geometry.end()) {
+      try {
+        return std::stod(it->second);
+      } catch (...) {
+      }
+    }
+    return 70.0;
+  }();
+  out.method = "pointed delta (sweep " + fmt("%g", sweep) +
+               " deg), each row's lattice, flat wake in the chord plane (AVL: fixed wake, no vortex lift), DATA.FOR "
+               "trailing-edge flap for the flap rows. Potential-flow quantities only, converted to AVL's "
+               "form: CL_AVL ~ CLp / cos(alpha) (VLM-FIG's CLp = Kp sin a cos^2 a), CM_AVL ~ CMp / cos(alpha); "
+               "CL_alpha ~ Kp at alpha = 1 deg; ground rows: ratio CLp(h/b)/CLp(free air) vs 'ratio_to_oge'";
+  out.tolerance = "tol = the data set's stated uncertainty + " + std::string(kPeerAllowanceReason);
+  for (Engine e : kEngines) {
+    EngineRun run;
+    run.engine = e;
+    run.setup = "lattice of each row (20 x 20 cosine / 5 x 4 uniform); flat wake, 10 nodes x 0.2 c0";
+    std::string why;
+    for (std::size_t r = 0; r < ds.rows.size(); ++r) {
+      if (cls[r].status == RowStatus::excluded) continue;
+      const Row& row = ds.rows[r];
+      const std::string q = cell(row, ds.quantity_column);
+      const auto v = number(row, ds.value_column);
+      const auto a = number(row, "alpha_deg");
+      if (!v || !a) continue;
+      const Lat l = parse_lattice(cell(row, "lattice"));
+      Spec s;
+      s.le_sweep_deg = sweep;
+      s.chordwise = l.nc;
+      s.spanwise = l.ns;
+      s.spacing = l.sp;
+      s.wake = WakeModel::flat;
+      s.alpha_deg = {q == "CL_alpha_per_rad" ? 1.0 : *a};
+      const std::string no = cannot_run(e, s, runner);
+      if (!no.empty()) {
+        why = no;
+        continue;
+      }
+      ComparedPoint p;
+      p.x = *a;
+      p.separate = cls[r].status == RowStatus::separate;
+      p.separate_rule = rule_text(ds, cls[r]);
+      const std::string model = cell(row, "model"), ground = cell(row, "ground"), hb = cell(row, "h_over_b");
+      const double ca = std::cos(*a * kDeg);
+      const auto& oge = runner.get(e, s);
+      p.ok = oge[0].ok;
+      if (q == "CL_alpha_per_rad") {
+        p.group = "CL_alpha per rad (" + cell(row, "lattice") + ")";
+        p.data = *v;
+        p.model = oge[0].loads.Kp;
+        p.tol = unc(ds, "value", *v) + kPeerAllowanceKp * std::fabs(*v);
+      } else if ((q == "CL" || q == "CM_apex") && ground == "OGE") {
+        p.group = q + " free air, model " + model;
+        p.data = *v;
+        p.model = (q == "CL" ? oge[0].loads.CL_potential : oge[0].loads.CM_potential) / ca;
+        p.tol = unc(ds, "value", *v) + kPeerAllowanceOther * std::fabs(*v);
+      } else if (q == "CL" && ground == "GE") {
+        const auto ratio = number(row, "ratio_to_oge");
+        const auto h = number(row, "h_over_b");
+        if (!ratio || !h) continue;
+        Spec g = s;
+        g.heights = {*h};
+        const auto& ge = runner.get(e, g);
+        p.group = "CL(h/b)/CL(free air), model " + model + ", alpha " + fmt("%g", *a);
+        p.x = *h;
+        p.data = *ratio;
+        p.ok = p.ok && ge[0].ok;
+        p.model = ge[0].loads.CL_potential / oge[0].loads.CL_potential;
+        p.tol = unc(ds, "ratio_to_oge", *ratio) + kPeerAllowanceOther * std::fabs(*ratio - 1.0);
+        p.label = "h/b=" + hb + " ";
+      } else if (q == "dCL_flap" || q == "dCM_apex_flap") {
+        const auto fd = number(row, "flap_deg");
+        if (!fd) continue;
+        Spec f = s;
+        f.te_flap = true;
+        f.flap_deg = {0.0, *fd};
+        const auto& fr = runner.get(e, f);
+        p.group = q + " (" + fmt("%g", *fd) + " deg flap)";
+        p.data = *v;
+        p.ok = fr[0].ok && fr[1].ok;
+        p.model = q == "dCL_flap" ? (fr[1].loads.CL_potential - fr[0].loads.CL_potential) / ca
+                                  : (fr[1].loads.CM_potential - fr[0].loads.CM_potential) / ca;
+        p.tol = unc(ds, "value", *v) + kPeerAllowanceOther * std::fabs(*v);
+      } else {
+        continue;
+      }
+      p.label += q + " " + model + " " + ground + " alpha=" + fmt("%g", *a);
+      run.points.push_back(p);
+    }
+    if (run.points.empty()) {
+      run.available = false;
+      run.note = why.empty() ? "no comparable rows" : why;
+    } else if (!why.empty()) {
+      run.note = "some rows not run: " + why;
+    }
+    out.runs.push_back(run);
+  }
+}
+
+// ---------------------------------------------------------------- closed form
+void compare_closed_form(const DataSet& ds, const std::vector<RowClass>& cls, Runner& runner, DataSetComparison& out) {
+  out.x_name = "A";
+  out.method = "Kp at alpha = 1 deg and Kv at alpha = 10 deg of a pointed delta (tan sweep = 4/A), 5 x 4 lattice, "
+               "flat wake, free air; the geometry identity against the sweep formula the harness uses. "
+               "Rows at A = 0 (limits) cannot be run and are listed, not compared";
+  out.tolerance = "tol = stated uncertainty (value_abs; QUOTED_Kv_A4_abs for the quoted A = 4 Kv) + 5 % model "
+                  "allowance (a 5 x 4 lattice at finite A is not the slender limit); the slender CL_alpha rows are "
+                  "reported separately as a bound: Kp/(pi A/2) < 1, rising towards 1 as A falls";
+  for (Engine e : kEngines) {
+    EngineRun run;
+    run.engine = e;
+    run.setup = "5 x 4, flat wake, 10 nodes x 0.2 c0";
+    for (std::size_t r = 0; r < ds.rows.size(); ++r) {
+      if (cls[r].status == RowStatus::excluded) continue;
+      const Row& row = ds.rows[r];
+      const std::string q = cell(row, "quantity");
+      ComparedPoint p;
+      p.separate = cls[r].status == RowStatus::separate;
+      p.separate_rule = rule_text(ds, cls[r]);
+      if (q == "Delta-wing geometry identity") {
+        // "0.5/1/1.5/2" and "82.875/75.964/69.444/63.435 deg"
+        auto split = [](std::string t) {
+          std::vector<double> v;
+          std::size_t pos = 0;
+          while (pos < t.size()) {
+            std::size_t end = t.find('/', pos);
+            if (end == std::string::npos) end = t.size();
+            try {
+              v.push_back(std::stod(t.substr(pos, end - pos)));
+            } catch (...) {
+            }
+            pos = end + 1;
+          }
+          return v;
+        };
+        const auto As = split(cell(row, "A")), vs = split(cell(row, "value"));
+        for (std::size_t k = 0; k < As.size() && k < vs.size(); ++k) {
+          ComparedPoint g = p;
+          g.group = "LE sweep from tan = 4/A (deg)";
+          g.label = "A=" + fmt("%g", As[k]);
+          g.x = As[k];
+          g.data = vs[k];
+          g.model = delta_sweep_deg(As[k]);
+          g.tol = 0.0005;
+          g.ok = true;
+          run.points.push_back(g);
+        }
+        continue;
+      }
+      const auto A = number(row, "A");
+      const auto v = number(row, "value");
+      if (!A || !v) continue;
+      if (*A <= 0.0) continue;  // limits at A = 0: cannot be run
+      Spec s;
+      s.le_sweep_deg = delta_sweep_deg(*A);
+      s.wake = WakeModel::flat;
+      const bool kp = q.rfind("CL_alpha", 0) == 0;
+      s.alpha_deg = {kp ? 1.0 : 10.0};
+      if (!(q.rfind("CL_alpha", 0) == 0 || q.rfind("Kv", 0) == 0)) continue;
+      const std::string no = cannot_run(e, s, runner);
+      if (!no.empty()) {
+        run.available = false;
+        run.note = no;
+        break;
+      }
+      const auto& res = runner.get(e, s);
+      p.group = kp ? "Kp vs pi A/2 (bound)" : "Kv (delta)";
+      p.label = q + " A=" + fmt("%g", *A);
+      p.x = *A;
+      p.data = *v;
+      p.ok = res[0].ok;
+      p.model = kp ? res[0].loads.Kp : res[0].loads.Kv;
+      const std::string origin = cell(row, "value_origin");
+      p.tol = (origin == "QUOTED" ? ds.uncertainty.count("QUOTED_Kv_A4_abs") ? ds.uncertainty.at("QUOTED_Kv_A4_abs") : 0.05
+                                  : unc(ds, "value", *v)) +
+              0.05 * std::fabs(*v);
+      run.points.push_back(p);
+    }
+    if (run.available && run.points.empty()) {
+      run.available = false;
+      run.note = "no comparable rows";
+    }
+    out.runs.push_back(run);
+  }
+}
+
+}  // namespace
+
+Stats stats(const std::vector<const ComparedPoint*>& pts) {
+  Stats s;
+  double sum2 = 0.0, sum = 0.0;
+  bool first = true;
+  for (const auto* p : pts) {
+    if (!p->ok) continue;
+    const double err = p->model - p->data;
+    ++s.n;
+    sum2 += err * err;
+    sum += err;
+    s.max_abs = std::max(s.max_abs, std::fabs(err));
+    if (p->data != 0.0) s.max_rel = std::max(s.max_rel, std::fabs(err / p->data));
+    if (std::fabs(err) <= p->tol) ++s.within;
+    s.xmin = first ? p->x : std::min(s.xmin, p->x);
+    s.xmax = first ? p->x : std::max(s.xmax, p->x);
+    first = false;
+  }
+  if (s.n > 0) {
+    s.rms = std::sqrt(sum2 / s.n);
+    s.bias = sum / s.n;
+  }
+  return s;
+}
+
+DataSetComparison compare_dataset(const DataSet& ds, Runner& runner) {
+  DataSetComparison out;
+  out.ds = &ds;
+  const auto cls = classify(ds);
+  count_rules(ds, cls, out);
+  if (ds.kind == "paper_claim") {
+    out.not_compared = "paper claims: checked claim by claim in the paper-claims section";
+  } else if (is_cl_alpha_experiment(ds)) {
+    compare_experiment(ds, cls, runner, out);
+  } else if (is_wide_delta_peer(ds)) {
+    compare_wide_peer(ds, cls, runner, out);
+  } else if (is_long_peer(ds)) {
+    compare_long_peer(ds, cls, runner, out);
+  } else if (ds.kind == "closed_form") {
+    compare_closed_form(ds, cls, runner, out);
+  } else if (ds.geometry.count("planform") && ds.geometry.at("planform") == "rectangular") {
+    out.not_compared =
+        "rectangular planform: not expressible in VLM-FIG's planform input (a tip is where the leading edge "
+        "reaches the trailing edge; tip_chord must be below the root chord), and VLM-FIG has no side-edge "
+        "vortex term for Kv_se. Discovered and classified only";
+  } else {
+    out.not_compared = "no comparison is defined for this data set's kind/quantities; it was discovered and its "
+                       "rules applied (row counts above)";
+  }
+  return out;
+}
+
+}  // namespace vlmfig::report

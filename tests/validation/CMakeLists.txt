@@ -1,0 +1,23 @@
+# Validation harness (issue 5, label validation): data-set discovery and
+# rules, paper-claim verdicts (port vs legacy variant agreement), and the
+# staleness check of reports/accuracy.md.
+set(_w -Wall -Wextra -Wpedantic)
+if(VLMFIG_WERROR)
+  list(APPEND _w -Werror)
+endif()
+add_executable(validation_test validation_test.cpp)
+target_link_libraries(validation_test PRIVATE vlmfig::vlmfig GTest::gtest_main)
+target_compile_options(validation_test PRIVATE ${_w})
+target_compile_definitions(validation_test PRIVATE
+  VLMFIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  VLMFIG_LEGACY="$<TARGET_FILE:vlmfig-legacy>")
+add_dependencies(validation_test vlmfig-legacy)
+gtest_discover_tests(validation_test PROPERTIES LABELS validation TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+
+# `cmake --build build --target report` regenerates reports/ (the one command).
+add_custom_target(report
+  COMMAND $<TARGET_FILE:vlmfig_cli> report --root ${PROJECT_SOURCE_DIR} --out ${PROJECT_SOURCE_DIR}/reports
+  DEPENDS vlmfig_cli vlmfig-legacy
+  COMMENT "Regenerating reports/accuracy.md"
+  VERBATIM)
+

@@ -65,6 +65,30 @@ Vec3 wake_line_velocity(const WakeLine& line, Vec3 p, const ImageSet& images, co
   return v;
 }
 
+// Adds to v the velocity at p of every trailing leg of all strips (on-wing
+// part and wake), strip by strip as BIOTVEC orders them: on-wing segment m of
+// strip i carries sum_{K<=m} Gamma(K, i), the wake part sum_K Gamma(K, i).
+// Accumulates into v in that order (the legacy variant's round-off).
+template <class Gamma>
+void add_legs_velocity(Vec3& v, const std::vector<std::vector<Vec3>>& lines_l,
+                       const std::vector<std::vector<Vec3>>& lines_r, const Wake& wake, int ns, int nc,
+                       const Gamma& g, Vec3 p, const ImageSet& images, const WakeClosure& closure) {
+  for (int i = 0; i < ns; ++i) {
+    const auto& ll = lines_l[static_cast<std::size_t>(i)];
+    const auto& lr = lines_r[static_cast<std::size_t>(i)];
+    double cum = 0.0;
+    for (int m = 0; m < nc; ++m) {
+      cum += g(m, i);
+      const std::size_t mm = static_cast<std::size_t>(m);
+      v += cum * imaged_segment_velocity(leg(ll, mm), p, images, kWakeCutoffs);
+      v -= cum * imaged_segment_velocity(leg(lr, mm), p, images, kWakeCutoffs);
+    }
+    const std::size_t ii = static_cast<std::size_t>(i);
+    v += cum * wake_line_velocity(wake.left[ii], p, images, closure, kWakeCutoffs);
+    v -= cum * wake_line_velocity(wake.right[ii], p, images, closure, kWakeCutoffs);
+  }
+}
+
 Vec3 normal(double d, double di) {
   return {std::cos(di) * std::sin(d), std::sin(di) * std::cos(d), -std::cos(di) * std::cos(d)};
 }
@@ -179,20 +203,7 @@ StationVelocities station_velocities(const Lattice& lat, const Wake& wake, const
           v += g(k, i) * imaged_segment_velocity({lat.left[c], lat.right[c]}, p, images, kWakeCutoffs);
         }
       // Legs.
-      for (int i = 0; i < ns; ++i) {
-        const auto& ll = lines_l[static_cast<std::size_t>(i)];
-        const auto& lr = lines_r[static_cast<std::size_t>(i)];
-        double cum = 0.0;
-        for (int m = 0; m < nc; ++m) {
-          cum += g(m, i);
-          const std::size_t mm = static_cast<std::size_t>(m);
-          v += cum * imaged_segment_velocity(leg(ll, mm), p, images, kWakeCutoffs);
-          v -= cum * imaged_segment_velocity(leg(lr, mm), p, images, kWakeCutoffs);
-        }
-        const std::size_t ii = static_cast<std::size_t>(i);
-        v += cum * wake_line_velocity(wake.left[ii], p, images, closure, kWakeCutoffs);
-        v -= cum * wake_line_velocity(wake.right[ii], p, images, closure, kWakeCutoffs);
-      }
+      add_legs_velocity(v, lines_l, lines_r, wake, ns, nc, g, p, images, closure);
       out[j][l] = v;
     }
   }
@@ -223,20 +234,7 @@ std::vector<Vec3> induced_velocities(const Lattice& lat, const Wake& wake, const
         v += g(k, i) * imaged_segment_velocity({lat.left[c], lat.right[c]}, p, images, kWakeCutoffs);
       }
     }
-    for (int i = 0; i < ns; ++i) {
-      const auto& ll = lines_l[static_cast<std::size_t>(i)];
-      const auto& lr = lines_r[static_cast<std::size_t>(i)];
-      double cum = 0.0;
-      for (int m = 0; m < nc; ++m) {
-        cum += g(m, i);
-        const std::size_t mm = static_cast<std::size_t>(m);
-        v += cum * imaged_segment_velocity(leg(ll, mm), p, images, kWakeCutoffs);
-        v -= cum * imaged_segment_velocity(leg(lr, mm), p, images, kWakeCutoffs);
-      }
-      const std::size_t ii = static_cast<std::size_t>(i);
-      v += cum * wake_line_velocity(wake.left[ii], p, images, closure, kWakeCutoffs);
-      v -= cum * wake_line_velocity(wake.right[ii], p, images, closure, kWakeCutoffs);
-    }
+    add_legs_velocity(v, lines_l, lines_r, wake, ns, nc, g, p, images, closure);
     out[q] = v;
   }
   return out;

@@ -218,10 +218,14 @@ TEST(ReferenceAvl, GroundEffectOnThe70DegDeltaAgainstAvl) {
   // (vlmfig-legacy-alt-whatif-exact-image, an independent implementation of
   // the same reflection) gives the same ratios (1.215 / 1.123 / 1.053 on
   // 10 x 9, flat wake), so the difference is not a coding error of the image.
-  // It matches a shift of AVL T's heights by about +0.045 c0 (0.26 c0 sin a),
-  // which suggests a different height or pitch-axis definition in AVL's T
-  // run; until that is settled the T comparison is only printed (issue 4 is
-  // left open on it). What is asserted is agreement with AVL's model P (ground
+  // It matches a shift of AVL T's heights by about +0.045 c0 (0.26 c0 sin a).
+  // Likely cause (a hypothesis, not yet verified by emulating it): AVL's
+  // horseshoe legs leave every bound vortex horizontally at that vortex's own
+  // height, up to c0 sin a above the trailing edge on the pitched plate,
+  // whereas VLM-FIG's legs follow the surface to the trailing edge and shed
+  // the whole trailing vorticity at height h: nearer the ground, so a larger
+  // increment. Until that is settled the T comparison is only printed
+  // (issue 4 is left open on it). What is asserted is agreement with AVL's model P (ground
   // parallel to the chord), chosen AFTER seeing the numbers: a regression
   // guard, not the validation the issue asks for.
   constexpr double kBand = 0.30;

@@ -205,6 +205,9 @@ int main(int argc, char** argv) {
       out.commit(vlmfig::io::write_namelist(c, pts[point]));
       return 0;
     }
+  } catch (const vlmfig::InputError& e) {
+    std::cerr << "vlmfig: " << case_file << ": " << e.what() << "\n";
+    return 2;
   } catch (const OutputError& e) {
     std::cerr << "vlmfig: " << e.what() << "\n";
     return 2;

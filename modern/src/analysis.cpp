@@ -9,6 +9,7 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <sstream>
 
 #include "vlmfig/images.hpp"
 #include "vlmfig/influence.hpp"
@@ -107,6 +108,27 @@ PointSolution solve_point(const Case& c, const OperatingPoint& op, Factorization
   const double di = g.dihedral_rad;
   ImageSet images;
   if (op.height_over_span) {
+    // Every point of the (cambered, flapped) wing must be above the ground:
+    // height above the plane through h below the root TE, inclined at alpha,
+    // is h + (1 - x) sin a + z cos a. The minimum h/b is given in the error.
+    double h_min = -std::numeric_limits<double>::infinity();
+    auto need = [&](const Vec3& q) { h_min = std::max(h_min, (q.x - 1.0) * std::sin(alpha) - q.z * std::cos(alpha)); };
+    for (std::size_t n = 0; n < lat.size(); ++n) {
+      need(lat.control[n]);
+      need(lat.left[n]);
+      need(lat.right[n]);
+    }
+    for (const Vec3& q : lat.te_left) need(q);
+    for (const Vec3& q : lat.te_right) need(q);
+    need({1.0 + g.trailing_edge_extra(g.semi_span), g.semi_span, 0.0});  // tip trailing edge
+    if (!(*op.height_over_span * g.span > h_min)) {
+      std::ostringstream msg;
+      msg.precision(6);
+      msg << "flight.height_over_span = " << *op.height_over_span << " puts part of the wing at or below the ground at"
+          << " alpha = " << op.alpha_deg << " deg: the minimum h/b for this planform, flaps and alpha is "
+          << h_min / g.span;
+      throw InputError(msg.str());
+    }
     // GEOM: HOVB = HOVB*BCROP (height at the root TE), SECDIS = HOVB/sin a.
     images.ground = make_ground_plane(*op.height_over_span * g.span, alpha, m.exact_ground_image);
   }

@@ -4,12 +4,18 @@
 #include "vlmfig/surface.hpp"
 
 #include <cmath>
+#include <unistd.h>
 #include <sstream>
 
 namespace vlmfig {
 
 namespace {
 bool finite(double v) { return std::isfinite(v); }
+
+double physical_memory_bytes() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), size = ::sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && size > 0 ? static_cast<double>(pages) * static_cast<double>(size) : 0.0;
+}
 
 std::string idx(const std::string& key, std::size_t i) {
   return key + "[" + std::to_string(i) + "]";
@@ -59,6 +65,21 @@ std::vector<ValidationIssue> validate(const Case& c) {
 
   if (c.lattice.chordwise < 1) bad("lattice.chordwise", "must be >= 1");
   if (c.lattice.spanwise < 1) bad("lattice.spanwise", "must be >= 1");
+  if (c.lattice.chordwise >= 1 && c.lattice.spanwise >= 1) {
+    // Refuse before allocating: the dense influence matrix, its LU factors and
+    // the kept wing-on-wing block are three N x N doubles.
+    const double n = static_cast<double>(c.lattice.chordwise) * static_cast<double>(c.lattice.spanwise);
+    const double need = 3.0 * 8.0 * n * n;
+    const double have = physical_memory_bytes();
+    if (have > 0.0 && need > 0.8 * have) {
+      std::ostringstream m;
+      m.precision(3);
+      m << "chordwise x spanwise = " << n << " panels needs about " << need / 1073741824.0
+        << " GiB for the influence matrices (3 N^2 doubles); this machine has " << have / 1073741824.0
+        << " GiB: use a coarser lattice";
+      bad("lattice.chordwise", m.str());
+    }
+  }
 
   if (c.wake.nodes < 1) bad("wake.nodes", "must be >= 1");
   if (!(c.wake.node_spacing > 0.0) || !finite(c.wake.node_spacing))
@@ -76,8 +97,11 @@ std::vector<ValidationIssue> validate(const Case& c) {
     // still be above the ground (alpha >= 0 with the height at the root TE).
     const bool zero_ok = c.model.zero_alpha_limits;
     const bool ground_zero_ok = zero_ok && c.model.exact_ground_image;
-    if (!finite(a) || (a == 0.0 && !zero_ok) || !(std::fabs(a) < 90.0))
-      bad(idx("flight.alpha_deg", i), "must be nonzero with |alpha| < 90 degrees (Kp, Kv divide by sin alpha)");
+    if (!finite(a) || !(std::fabs(a) < 90.0))
+      bad(idx("flight.alpha_deg", i), "must be finite with |alpha| < 90 degrees");
+    else if (a == 0.0 && !zero_ok)
+      bad(idx("flight.alpha_deg", i),
+          "must be nonzero in the legacy variant (the 1990 Kp, Kv divide by sin alpha; the reference variant takes 0)");
     else if (!c.flight.height_over_span.empty() && !(a > 0.0) && !(a == 0.0 && ground_zero_ok))
       bad(idx("flight.alpha_deg", i), ground_zero_ok ? "must be >= 0 in ground effect (the apex must stay above the ground)"
                                                      : "must be > 0 in ground effect (the ground image divides h by sin alpha)");

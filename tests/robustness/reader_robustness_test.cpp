@@ -3,12 +3,15 @@
 // sanitizer build runs these).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <fstream>
 #include <limits>
 #include <sstream>
 #include <string>
 
+#include "vlmfig/analysis.hpp"
 #include "vlmfig/io/toml_reader.hpp"
 #include "vlmfig/io/writers.hpp"
 
@@ -104,4 +107,60 @@ TEST(WriterRobustness, StripLoadsAreInTheJson) {
   const auto j = nlohmann::json::parse(vlmfig::io::write_json(r));
   ASSERT_EQ(j["points"][0]["strips"].size(), 1u);
   EXPECT_DOUBLE_EQ(j["points"][0]["strips"][0]["circulation"].get<double>(), 0.3);
+}
+
+// ------------------------------------------------- geometry against the ground
+
+namespace {
+double semispan_arrow(double notch) { return (1.0 + notch) * std::tan(20.0 * std::numbers::pi / 180.0); }
+std::string arrow_case(double h_over_b, const std::string& extra = "") {
+  std::ostringstream s;
+  s.precision(17);
+  const double tweep = std::atan(0.2 / semispan_arrow(0.2)) * 180.0 / std::numbers::pi;
+  s << "[planform]\nleading_edge_sweep_deg = 70.0\ntrailing_edge_sweep_deg = " << tweep
+    << "\n[wake]\nmodel = \"flat\"\n[flight]\nalpha_deg = 24.0\nheight_over_span = " << h_over_b << "\n" << extra;
+  return s.str();
+}
+}  // namespace
+
+TEST(GroundClearance, NotchedWingBelowTheGroundIsRefusedWithTheMinimumHeight) {
+  // Closed form (report p. 27, claim C2-10): the tip trailing edge, 0.2 c0 behind
+  // the root TE, touches the ground when h = 0.2 sin(alpha): h/b_min = 0.2 sin(24)/b.
+  const double b = 2.0 * semispan_arrow(0.2);
+  const double hb_min = 0.2 * std::sin(24.0 * std::numbers::pi / 180.0) / b;
+  const auto low = parse_case(arrow_case(0.9 * hb_min), "low");
+  try {
+    (void)vlmfig::solve_point(low, vlmfig::operating_points(low)[0]);
+    ADD_FAILURE() << "a wing below the ground was analysed";
+  } catch (const vlmfig::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("flight.height_over_span"), std::string::npos) << m;
+    const double reported = std::stod(m.substr(m.rfind(' ') + 1));
+    // Printed to 6 significant digits: half a unit of the 6th digit of a value
+    // near 0.09 is 5e-8; 1e-7 covers it.
+    EXPECT_NEAR(reported, hb_min, 1e-7) << m;
+  }
+  const auto ok = parse_case(arrow_case(1.05 * hb_min), "ok");
+  EXPECT_NO_THROW((void)vlmfig::solve_point(ok, vlmfig::operating_points(ok)[0]));
+}
+
+TEST(GroundClearance, ADeflectedFlapCountsToo) {
+  // The plain delta clears h/b = 0.02 at alpha 4 deg (TE at h); a 30 deg
+  // TE-down flap of 0.3 c0 drops its trailing edge by about 0.15 c0.
+  const std::string base = "[wake]\nmodel = \"flat\"\n[flight]\nalpha_deg = 4.0\nheight_over_span = 0.02\n";
+  const auto plain = parse_case(base, "plain");
+  EXPECT_NO_THROW((void)vlmfig::solve_point(plain, vlmfig::operating_points(plain)[0]));
+  const auto flapped = parse_case(
+      base + "[[flaps]]\nedge = \"trailing\"\nhinge = [[0.7, 0.0], [0.7, 0.25]]\ndeflection_deg = 30.0\n", "flap");
+  EXPECT_THROW((void)vlmfig::solve_point(flapped, vlmfig::operating_points(flapped)[0]), vlmfig::InputError);
+}
+
+TEST(LatticeSize, TooLargeForMemoryIsRefusedBeforeAllocating) {
+  try {
+    (void)parse_case("[lattice]\nchordwise = 100000\nspanwise = 100000\n", "big");
+    ADD_FAILURE() << "a 1e10-panel lattice was accepted";
+  } catch (const CaseError& e) {
+    EXPECT_EQ(e.key(), "lattice.chordwise");
+    EXPECT_NE(std::string(e.what()).find("GiB"), std::string::npos) << e.what();
+  }
 }

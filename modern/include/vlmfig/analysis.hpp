@@ -29,6 +29,13 @@ class AnalysisError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A problem of the input found only while building the geometry (e.g. a wing
+// that touches the ground at that height and alpha): the CLI exits with 2.
+class InputError : public AnalysisError {
+ public:
+  using AnalysisError::AnalysisError;
+};
+
 struct GeometrySummary {
   double span = 0.0;
   double area = 0.0;

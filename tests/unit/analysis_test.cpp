@@ -25,6 +25,24 @@ Case legacy_case(std::string toml) {
   toml.insert(at + tag.size(), "variant = \"legacy\"\n");
   return io::parse_case(toml);
 }
+// 4 x 6 lattice with a leading- and a trailing-edge flap (NCHORD < 5: the
+// FLAPTE quirk Q9 matters), used by two tests below.
+constexpr const char* kLeTeFlapCase = R"(
+[lattice]
+chordwise = 4
+spanwise = 6
+[flight]
+alpha_deg = 18.0
+[[flaps]]
+edge = "leading"
+hinge = [[0.3, 0.0], [1.0, 0.30]]
+deflection_deg = 10.0
+[[flaps]]
+edge = "trailing"
+hinge = [[0.85, 0.05], [0.85, 0.25]]
+deflection_deg = -5.0
+)";
+
 Case listed() { return io::read_case_file(VLMFIG_EXAMPLES_DIR "/listed_1990.toml"); }
 
 struct Expected {
@@ -90,21 +108,7 @@ chord = 0.7
 }
 
 TEST(AnalysisLegacy, LeadingAndTrailingEdgeFlapsMatchFortranPort) {
-  const Case c = legacy_case(R"(
-[lattice]
-chordwise = 4
-spanwise = 6
-[flight]
-alpha_deg = 18.0
-[[flaps]]
-edge = "leading"
-hinge = [[0.3, 0.0], [1.0, 0.30]]
-deflection_deg = 10.0
-[[flaps]]
-edge = "trailing"
-hinge = [[0.85, 0.05], [0.85, 0.25]]
-deflection_deg = -5.0
-)");
+  const Case c = legacy_case(kLeTeFlapCase);
   const PointSolution s = solve_point(c, operating_points(c).at(0));
   expect_port(s.loads, {0.42280847202445926, 0.24666568081908416, 0.66947415284354339, -0.29171269396244043,
                         -0.12291801500439065, -0.41463070896683107, 1.5126855758552145, 2.7160494678408051});
@@ -291,23 +295,7 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(Analysis, TeNchordSwitchMatchesWhatIfBuild) {
-  Case c = legacy_case(R"(
-[lattice]
-chordwise = 4
-spanwise = 6
-[flight]
-alpha_deg = 18.0
-[[flaps]]
-edge = "leading"
-hinge = [[0.3, 0.0], [1.0, 0.30]]
-deflection_deg = 10.0
-[[flaps]]
-edge = "trailing"
-hinge = [[0.85, 0.05], [0.85, 0.25]]
-deflection_deg = -5.0
-[model]
-te_points_move_for_any_nchord = true
-)");
+  Case c = legacy_case(std::string(kLeTeFlapCase) + "[model]\nte_points_move_for_any_nchord = true\n");
   const Loads l = solve_point(c, operating_points(c).at(0)).loads;
   EXPECT_TRUE(near_rel(l.CL, 6.68373337012403201e-01, kPortTol));
   EXPECT_TRUE(near_rel(l.CM, -4.14059946699400161e-01, kPortTol));

@@ -12,6 +12,18 @@
 namespace vlmfig::report {
 namespace {
 
+// Closes one engine's run over a data set: unavailable when no row could be
+// compared, otherwise a note naming the rows that were not run.
+void finish_run(EngineRun& run, const std::string& why, DataSetComparison& out) {
+  if (run.points.empty()) {
+    run.available = false;
+    run.note = why.empty() ? "no comparable rows" : why;
+  } else if (!why.empty()) {
+    run.note = "some rows not run: " + why;
+  }
+  out.runs.push_back(run);
+}
+
 constexpr double kDeg = std::numbers::pi / 180.0;
 const std::vector<Engine> kEngines = {Engine::port, Engine::legacy, Engine::reference};
 
@@ -260,13 +272,7 @@ void compare_wide_peer(const DataSet& ds, const std::vector<RowClass>& cls, Runn
         run.points.push_back(p);
       }
     }
-    if (run.points.empty()) {
-      run.available = false;
-      run.note = why.empty() ? "no comparable rows" : why;
-    } else if (!why.empty()) {
-      run.note = "some rows not run: " + why;
-    }
-    out.runs.push_back(run);
+    finish_run(run, why, out);
   }
 }
 
@@ -369,13 +375,7 @@ void compare_long_peer(const DataSet& ds, const std::vector<RowClass>& cls, Runn
       p.label += q + " " + model + " " + ground + " alpha=" + fmt("%g", *a);
       run.points.push_back(p);
     }
-    if (run.points.empty()) {
-      run.available = false;
-      run.note = why.empty() ? "no comparable rows" : why;
-    } else if (!why.empty()) {
-      run.note = "some rows not run: " + why;
-    }
-    out.runs.push_back(run);
+    finish_run(run, why, out);
   }
 }
 

@@ -9,31 +9,9 @@ if(VLMFIG_WERROR)
   list(APPEND VLMFIG_WARNINGS -Werror)
 endif()
 
-add_library(vlmfig
-  src/case.cpp
-  src/model.cpp
-  src/planform.cpp
-  src/lattice.cpp
-  src/surface.cpp
-  src/kernels.cpp
-  src/images.cpp
-  src/influence.cpp
-  src/solver.cpp
-  src/wake.cpp
-  src/loads.cpp
-  src/analysis.cpp
-  src/variants.cpp
-  src/io/toml_reader.cpp
-  src/io/writers.cpp
-  src/io/namelist.cpp
-  src/io/fortran_runner.cpp
-  src/io/diff.cpp
-  src/report/dataset.cpp
-  src/report/sim.cpp
-  src/report/validation.cpp
-  src/report/claims.cpp
-  src/report/report.cpp
-)
+# Every .cpp under src/ is part of the library (a new file needs no edit).
+file(GLOB_RECURSE _lib_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(vlmfig ${_lib_sources})
 add_library(vlmfig::vlmfig ALIAS vlmfig)
 target_include_directories(vlmfig PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
@@ -51,7 +29,9 @@ if(VLMFIG_OPENMP)
   endif()
 endif()
 
-add_executable(vlmfig_cli app/main.cpp)
+# main.cpp plus one cmd_*.cpp per subcommand (each registers itself).
+file(GLOB _cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
+add_executable(vlmfig_cli ${_cli_sources})
 set_target_properties(vlmfig_cli PROPERTIES OUTPUT_NAME vlmfig)
 target_link_libraries(vlmfig_cli PRIVATE vlmfig::vlmfig)
 if(TARGET CLI11::CLI11)

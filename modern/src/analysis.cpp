@@ -83,7 +83,8 @@ GeometrySummary geometry_summary(const Case& c) {
 
 PointSolution solve_point(const Case& c, const OperatingPoint& op) { return solve_point(c, op, nullptr); }
 
-PointSolution solve_point(const Case& c, const OperatingPoint& op, FactorizationCache* cache) {
+PointSolution solve_point(const Case& c, const OperatingPoint& op, FactorizationCache* cache,
+                          const SolveObserver* observer) {
   throw_if_invalid(c);
   if (op.flap_deflections_deg.size() != c.flaps.size())
     throw AnalysisError("operating point has " + std::to_string(op.flap_deflections_deg.size()) +
@@ -187,6 +188,7 @@ PointSolution solve_point(const Case& c, const OperatingPoint& op, Factorization
     deltd = slopes;
     const SolveStatus ss = solver->solve(rhs, s.gamma);
     if (!ss.ok) throw AnalysisError("solve at NCOUNT " + std::to_string(ncount) + ": " + ss.message);
+    if (observer && *observer) (*observer)((ncount + 1) / 2, lat, s.wake, s.gamma);
     // Phase 2.
     ++ncount;
     const StationVelocities vel =
@@ -244,7 +246,9 @@ PointSolution solve_point(const Case& c, const OperatingPoint& op, Factorization
   }
 }
 
-Result analyze(const Case& c) {
+Result analyze(const Case& c) { return analyze(c, AnalysisHooks{}); }
+
+Result analyze(const Case& c, const AnalysisHooks& hooks) {
   throw_if_invalid(c);
   Result r;
   r.variant = c.model.variant;
@@ -253,12 +257,22 @@ Result analyze(const Case& c) {
   r.reference_chord = c.reference.chord.value_or(c.planform.root_chord);
   r.moment_x = c.reference.moment_x;
   FactorizationCache cache;
-  for (const OperatingPoint& op : operating_points(c)) {
+  const std::vector<OperatingPoint> ops = operating_points(c);
+  for (std::size_t index = 0; index < ops.size(); ++index) {
+    if (hooks.select && !hooks.select(index)) continue;
+    const OperatingPoint& op = ops[index];
     PointResult pr;
+    pr.index = index;
     pr.point = op;
-    const PointSolution s = solve_point(c, op, &cache);
+    SolveObserver observer;
+    if (hooks.on_solve)
+      observer = [&](int it, const Lattice& l, const Wake& w, const Eigen::VectorXd& g) {
+        hooks.on_solve(index, it, l, w, g);
+      };
+    const PointSolution s = solve_point(c, op, &cache, &observer);
     pr.loads = s.loads;
     pr.wake = s.wake_record;
+    pr.rcond = s.rcond;
     if (c.derivatives.alpha || c.derivatives.flaps) {
       Derivatives d;
       if (c.derivatives.alpha) {
@@ -283,6 +297,7 @@ Result analyze(const Case& c) {
       }
       pr.derivatives = d;
     }
+    if (hooks.on_point) hooks.on_point(pr);
     r.points.push_back(std::move(pr));
   }
   return r;

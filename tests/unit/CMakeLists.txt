@@ -1,18 +1,7 @@
 # Unit tests of the modern library and CLI (label: unit).
-add_executable(vlmfig_unit_tests
-  kernels_test.cpp
-  images_test.cpp
-  planform_test.cpp
-  lattice_test.cpp
-  solver_test.cpp
-  toml_reader_test.cpp
-  writers_test.cpp
-  analysis_test.cpp
-  cli_test.cpp
-  surface_test.cpp
-  reference_physics_test.cpp
-  reference_variants_test.cpp
-)
+# Every *_test.cpp here is part of the unit suite (a new file needs no edit).
+file(GLOB _unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(vlmfig_unit_tests ${_unit_sources})
 target_link_libraries(vlmfig_unit_tests PRIVATE vlmfig::vlmfig GTest::gtest_main)
 set(_w -Wall -Wextra -Wpedantic)
 if(VLMFIG_WERROR)

@@ -11,6 +11,8 @@
 // geometry in the case's length unit; angles in degrees.
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -51,10 +53,12 @@ struct Derivatives {
 };
 
 struct PointResult {
+  std::size_t index = 0;  // position in the case's sweep order (operating_points)
   OperatingPoint point;
   Loads loads;
   WakeConvergence wake;
   std::optional<Derivatives> derivatives;
+  double rcond = 0.0;  // reciprocal 1-norm condition estimate of the last factorisation
 };
 
 struct Result {
@@ -85,10 +89,29 @@ struct PointSolution {
 // sides against it.
 class FactorizationCache;
 
+// Called after every solve of a point's wake iteration (iteration = 1, 2,
+// ...) with the geometry and wake the circulation was solved with.
+using SolveObserver =
+    std::function<void(int iteration, const Lattice& lattice, const Wake& wake, const Eigen::VectorXd& gamma)>;
+
+// Optional hooks of analyze (sweeps: sharding, resume, progress, views).
+struct AnalysisHooks {
+  // Compute sweep point `index`? Unset: all. Points not selected are absent
+  // from Result::points (each PointResult carries its index).
+  std::function<bool(std::size_t index)> select;
+  // After each computed point, in sweep order.
+  std::function<void(const PointResult&)> on_point;
+  // Every solve of point `index` (not of its derivative points).
+  std::function<void(std::size_t index, int iteration, const Lattice&, const Wake&, const Eigen::VectorXd&)>
+      on_solve;
+};
+
 // Throws AnalysisError on invalid input or numerical failure.
 PointSolution solve_point(const Case& c, const OperatingPoint& op);
-PointSolution solve_point(const Case& c, const OperatingPoint& op, FactorizationCache* cache);
+PointSolution solve_point(const Case& c, const OperatingPoint& op, FactorizationCache* cache,
+                          const SolveObserver* observer = nullptr);
 Result analyze(const Case& c);
+Result analyze(const Case& c, const AnalysisHooks& hooks);
 GeometrySummary geometry_summary(const Case& c);
 
 }  // namespace vlmfig

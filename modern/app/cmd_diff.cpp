@@ -1,0 +1,41 @@
+// vlmfig diff OLD.json NEW.json [--rtol R] [--atol A] [--ignore PATH]...
+//   exit 0 equal within tolerance, 1 different, 2 bad input
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "vlmfig/io/diff.hpp"
+
+namespace vlmfig::cli {
+namespace {
+
+struct DiffArgs {
+  std::string old_file, new_file;
+  vlmfig::io::DiffOptions opt;
+};
+
+std::pair<CLI::App*, Runner> add_diff(CLI::App& app, const Context&) {
+  auto o = std::make_shared<DiffArgs>();
+  CLI::App* diff = app.add_subcommand("diff", "compare two vlmfig-result/1 JSON files field by field");
+  diff->add_option("old", o->old_file, "reference result (JSON)")->required();
+  diff->add_option("new", o->new_file, "result to check (JSON)")->required();
+  diff->add_option("--rtol", o->opt.rtol, "relative tolerance")->capture_default_str();
+  diff->add_option("--atol", o->opt.atol, "absolute tolerance")->capture_default_str();
+  diff->add_option("--ignore", o->opt.ignore, "field path to skip, e.g. solver (repeatable)");
+  return {diff, [o] {
+            try {
+              const auto a = vlmfig::io::read_result_file(o->old_file);
+              const auto b = vlmfig::io::read_result_file(o->new_file);
+              const auto d = vlmfig::io::diff_results(a, b, o->opt);
+              std::cout << vlmfig::io::format_diff(d, o->old_file, o->new_file, o->opt);
+              return d.equal() ? 0 : 1;
+            } catch (const std::exception& e) {
+              std::cerr << "vlmfig diff: " << e.what() << "\n";
+              return 2;
+            }
+          }};
+}
+VLMFIG_REGISTER_COMMAND(30, add_diff);
+
+}  // namespace
+}  // namespace vlmfig::cli

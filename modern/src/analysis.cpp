@@ -3,8 +3,9 @@
 
 #include "vlmfig/surface.hpp"
 
-#include <cmath>
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <deque>
 #include <limits>
 #include <numbers>
@@ -41,11 +42,24 @@ class FactorizationCache {
 namespace {
 constexpr double kPi = std::numbers::pi;
 
+// Adds the wall time of its scope to `slot`.
+class PhaseTimer {
+ public:
+  explicit PhaseTimer(double& slot) : slot_(slot), t0_(std::chrono::steady_clock::now()) {}
+  ~PhaseTimer() { slot_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
+  PhaseTimer(const PhaseTimer&) = delete;
+  PhaseTimer& operator=(const PhaseTimer&) = delete;
+
+ private:
+  double& slot_;
+  std::chrono::steady_clock::time_point t0_;
+};
+
 void throw_if_invalid(const Case& c) {
   const auto issues = validate(c);
   if (issues.empty()) return;
   std::string msg = "invalid case:";
-  for (const auto& i : issues) msg += "\n  " + i.key + ": " + i.message;
+  for (const auto& i : issues) msg += "\n  " + describe(i);
   throw AnalysisError(msg);
 }
 
@@ -159,13 +173,33 @@ PointSolution solve_point(const Case& c, const OperatingPoint& op, Factorization
   FactorizationCache::Entry* cached = reusable ? cache->find(op.flap_deflections_deg) : nullptr;
   std::optional<InfluenceAssembler> assembler;
   DenseSolver local_solver;
+  // Reference fast path (influence.hpp, solver.hpp refine): wing part of the
+  // matrix kept, factor once, later wake iterations by refinement.
+  const bool fast = m.variant == Variant::reference;
+  std::optional<FastInfluence> fast_assembler;
+  Eigen::MatrixXd a_fast;
+  const double core = m.wake_vortex_core ? kWakeCoreRadius : 0.0;
+  PhaseTimes& times = s.times;
+  auto stations = [&](const Wake& w, const Eigen::VectorXd& gam) {
+    PhaseTimer t(times.wake_velocities_s);
+    return fast ? station_velocities_fast(lat, w, images, gam, m.wake_velocity_all_bound_vortices, closure, core)
+                : station_velocities(lat, w, images, gam, m.wake_velocity_all_bound_vortices, closure);
+  };
+  auto induced_by = [&](const ImageSet& set, const Wake& w, const Eigen::VectorXd& gam, std::span<const Vec3> pts,
+                        std::span<const int> ex) {
+    PhaseTimer t(times.loads_s);
+    return fast ? induced_velocities_fast(lat, w, set, gam, closure, pts, ex)
+                : induced_velocities(lat, w, set, gam, closure, pts, ex);
+  };
+  auto induced = [&](const Wake& w, const Eigen::VectorXd& gam, std::span<const Vec3> pts, std::span<const int> ex) {
+    return induced_by(images, w, gam, pts, ex);
+  };
 
   // Reference tracing (Model::wake_traced_node_to_node): arc-length steps,
-  // ground safeguard, under-relaxation halved whenever the residual grows.
+  // ground safeguard, full steps (TraceOptions::relaxation = 1).
   TraceOptions trace;
   trace.arc_length = m.wake_traced_node_to_node;
   trace.ground = images.ground ? &*images.ground : nullptr;
-  double previous_angle = std::numeric_limits<double>::infinity();
 
   int ncount = 0;
   for (;;) {
@@ -175,44 +209,112 @@ PointSolution solve_point(const Case& c, const OperatingPoint& op, Factorization
     if (cached) {
       solver = &cached->solver;
       s.rcond = cached->rcond;
+    } else if (fast) {
+      {
+        PhaseTimer t(times.influence_s);
+        if (!fast_assembler || !fast_assembler->matches(deltd)) {
+          fast_assembler.emplace(lat, images, deltd, di);
+          local_solver = DenseSolver{};  // new normals: factor again
+        }
+        fast_assembler->matrix(s.wake, closure, a_fast);
+        // A flat wake is assembled once: free the kept wing part before the
+        // LU copies the matrix (peak 2 N^2 doubles instead of 3).
+        if (c.wake.model == WakeModel::flat) fast_assembler.reset();
+      }
+      bool refined = false;
+      if (local_solver.factorized() && !reusable) {
+        PhaseTimer t(times.solve_s);
+        Eigen::VectorXd x = s.gamma;
+        int steps = 0;
+        if (local_solver.refine(a_fast, rhs, x, steps).ok) {
+          s.gamma = std::move(x);
+          refined = true;
+        }
+        times.refinement_steps += steps;
+      }
+      if (!refined) {
+        DenseSolver& target = reusable ? cache->add(op.flap_deflections_deg).solver : local_solver;
+        {
+          PhaseTimer t(times.factorisation_s);
+          const SolveStatus fs = target.factorize(a_fast);
+          if (!fs.ok) throw AnalysisError("solve at NCOUNT " + std::to_string(ncount) + ": " + fs.message);
+          s.rcond = fs.rcond;
+        }
+        ++times.factorisations;
+        solver = &target;
+        if (reusable) cache->find(op.flap_deflections_deg)->rcond = s.rcond;
+        PhaseTimer t(times.solve_s);
+        const SolveStatus ss = solver->solve(rhs, s.gamma);
+        if (!ss.ok) throw AnalysisError("solve at NCOUNT " + std::to_string(ncount) + ": " + ss.message);
+      }
     } else {
       if (!assembler) assembler.emplace(lat, images);
-      const Eigen::MatrixXd a = assembler->matrix(s.wake, deltd, di, closure);
+      Eigen::MatrixXd a;
+      {
+        PhaseTimer t(times.influence_s);
+        a = assembler->matrix(s.wake, deltd, di, closure);
+      }
       DenseSolver& target = reusable ? cache->add(op.flap_deflections_deg).solver : local_solver;
-      const SolveStatus fs = target.factorize(a);
-      if (!fs.ok) throw AnalysisError("solve at NCOUNT " + std::to_string(ncount) + ": " + fs.message);
+      {
+        PhaseTimer t(times.factorisation_s);
+        const SolveStatus fs = target.factorize(a);
+        if (!fs.ok) throw AnalysisError("solve at NCOUNT " + std::to_string(ncount) + ": " + fs.message);
+        s.rcond = fs.rcond;
+      }
+      ++times.factorisations;
       solver = &target;
-      s.rcond = fs.rcond;
-      if (reusable) cache->find(op.flap_deflections_deg)->rcond = fs.rcond;
+      if (reusable) cache->find(op.flap_deflections_deg)->rcond = s.rcond;
     }
     deltd = slopes;
-    const SolveStatus ss = solver->solve(rhs, s.gamma);
-    if (!ss.ok) throw AnalysisError("solve at NCOUNT " + std::to_string(ncount) + ": " + ss.message);
+    if (cached || !fast) {
+      PhaseTimer t(times.solve_s);
+      const SolveStatus ss = solver->solve(rhs, s.gamma);
+      if (!ss.ok) throw AnalysisError("solve at NCOUNT " + std::to_string(ncount) + ": " + ss.message);
+    }
     if (observer && *observer) (*observer)((ncount + 1) / 2, lat, s.wake, s.gamma);
     // Phase 2.
     ++ncount;
-    const StationVelocities vel =
-        station_velocities(lat, s.wake, images, s.gamma, m.wake_velocity_all_bound_vortices, closure);
+    const StationVelocities vel = stations(s.wake, s.gamma);
     const bool check = ncount < ncmax;
     double max_angle = 0.0;
     // The loads belong to the wake gamma was solved with (before this move).
-    const Wake solved_wake = m.suction_from_near_field_thrust ? s.wake : Wake{};
-    const bool done = relaxer.pass(s.wake, vel, alpha, m.wake_traced_node_to_node, check, max_angle,
-                                   m.wake_convergence_all_nodes, trace);
-    if (trace.arc_length && max_angle > previous_angle) trace.relaxation = std::max(0.25, 0.5 * trace.relaxation);
-    previous_angle = max_angle;
+    const bool ground_force = m.potential_force_near_field && images.ground.has_value();
+    const bool near_field = m.suction_from_near_field_thrust || ground_force;
+    const Wake solved_wake = near_field ? s.wake : Wake{};
+    bool done = false;
+    {
+      PhaseTimer t(times.wake_update_s);
+      done = relaxer.pass(s.wake, vel, alpha, m.wake_traced_node_to_node, check, max_angle,
+                          m.wake_convergence_all_nodes, trace);
+    }
+    // No automatic under-relaxation: with the vortex core the full step
+    // converges; relaxing (positions or directions) was measured to slow
+    // the iteration down or stall it (docs/performance.md).
     if (done || !check) {
       std::vector<double> wi(static_cast<std::size_t>(lat.nspan));
       std::vector<Vec3> le_points;
       std::vector<int> le_strip;
-      if (m.suction_from_near_field_thrust) {
+      std::vector<Vec3> bound_velocity;  // induced at the bound-vortex midpoints
+      std::vector<Vec3> ground_velocity;  // the part of it induced by the ground images
+      if (near_field) {
         // Midpoints of the bound vortices (the Kutta-Joukowski force points).
         for (std::size_t q = 0; q < lat.size(); ++q) {
           le_points.push_back(0.5 * (lat.left[q] + lat.right[q]));
           le_strip.push_back(-1);
         }
-        wi = mean_strip_downwash(lat, s.gamma,
-                                 induced_velocities(lat, solved_wake, images, s.gamma, closure, le_points, le_strip));
+        bound_velocity = induced(solved_wake, s.gamma, le_points, le_strip);
+        if (ground_force) {
+          // Model::potential_force_near_field: velocity of the ground images
+          // alone = all - (real wing and wake with the left mirror).
+          ImageSet free_air = images;
+          free_air.ground.reset();
+          ground_velocity = induced_by(free_air, solved_wake, s.gamma, le_points, le_strip);
+          for (std::size_t q = 0; q < ground_velocity.size(); ++q)
+            ground_velocity[q] = bound_velocity[q] - ground_velocity[q];
+        }
+      }
+      if (m.suction_from_near_field_thrust) {
+        wi = mean_strip_downwash(lat, s.gamma, bound_velocity);
       } else {
         for (std::size_t j = 0; j < wi.size(); ++j) wi[j] = -(vel[j][0].z + vel[j + 1][0].z) / 2.0;
       }
@@ -223,21 +325,35 @@ PointSolution solve_point(const Case& c, const OperatingPoint& op, Factorization
         for (std::size_t i = 0; i < slopes.size(); ++i)
           drhs(static_cast<Eigen::Index>(i)) = std::cos(alpha - slopes[i]) * std::cos(di);
         unit.emplace();
-        const SolveStatus us = solver->solve(drhs, unit->gamma);
+        SolveStatus us;
+        if (fast && !cached) {
+          // The factorisation may belong to an earlier wake iteration: solve
+          // with the current matrix (refinement, else a fresh factorisation).
+          int steps = 0;
+          unit->gamma = Eigen::VectorXd();
+          us = local_solver.refine(a_fast, drhs, unit->gamma, steps);
+          if (!us.ok) {
+            us = local_solver.factorize(a_fast);
+            if (us.ok) us = local_solver.solve(drhs, unit->gamma);
+          }
+        } else {
+          us = solver->solve(drhs, unit->gamma);
+        }
         if (!us.ok) throw AnalysisError("unit-alpha solve: " + us.message);
         unit->wi.assign(wi.size(), 0.0);
         if (m.suction_from_near_field_thrust) {
-          unit->wi = mean_strip_downwash(
-              lat, unit->gamma, induced_velocities(lat, solved_wake, images, unit->gamma, closure, le_points, le_strip));
+          unit->wi = mean_strip_downwash(lat, unit->gamma, induced(solved_wake, unit->gamma, le_points, le_strip));
         } else {
-          const StationVelocities v1 = station_velocities(lat, solved_wake.left.empty() ? s.wake : solved_wake,
-                                                          images, unit->gamma, m.wake_velocity_all_bound_vortices,
-                                                          closure);
+          const StationVelocities v1 = stations(solved_wake.left.empty() ? s.wake : solved_wake, unit->gamma);
           for (std::size_t j = 0; j < wi.size(); ++j) unit->wi[j] = -(v1[j][0].z + v1[j + 1][0].z) / 2.0;
         }
       }
       MomentReference ref{c.reference.moment_x / cr, c.reference.chord.value_or(cr) / cr};
-      s.loads = compute_loads(lat, g, s.gamma, wi, alpha, ref, m, unit ? &*unit : nullptr);
+      {
+        PhaseTimer t(times.loads_s);
+        s.loads = compute_loads(lat, g, s.gamma, wi, alpha, ref, m, unit ? &*unit : nullptr,
+                                ground_force ? std::span<const Vec3>(ground_velocity) : std::span<const Vec3>());
+      }
       s.wake_record = {c.wake.model, ncount / 2, done, max_angle * 180.0 / kPi};
       for (double v : {s.loads.CL, s.loads.CM, s.loads.Kp, s.loads.Kv})
         if (!std::isfinite(v)) throw AnalysisError("non-finite load coefficient");

@@ -4,6 +4,10 @@
 #include <cmath>
 #include <numbers>
 
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#endif
+
 namespace vlmfig {
 
 namespace {
@@ -42,6 +46,220 @@ Vec3 semi_infinite_velocity(Vec3 start, Vec3 dir, Vec3 p, KernelCutoffs cut) noe
   double f = 1.0;
   if (r1mag > cut.radius) f += dot(dir, r1) / r1mag;
   const double k = 0.25 * f / (std::numbers::pi * cmag * cmag);
+  return k * c;
+}
+
+}  // namespace vlmfig
+
+// ---- Reference fast path -------------------------------------------------
+
+namespace vlmfig {
+
+void SegmentBatch::push(const Segment& s, double strength) {
+  ax.push_back(s.a.x);
+  ay.push_back(s.a.y);
+  az.push_back(s.a.z);
+  bx.push_back(s.b.x);
+  by.push_back(s.b.y);
+  bz.push_back(s.b.z);
+  g.push_back(strength);
+}
+
+void SegmentBatch::clear() noexcept {
+  for (auto* v : {&ax, &ay, &az, &bx, &by, &bz, &g}) v->clear();
+}
+
+namespace {
+// Portable body: one segment at a time, in order.
+Vec3 batch_kernel(const double* __restrict ax, const double* __restrict ay, const double* __restrict az,
+                  const double* __restrict bx, const double* __restrict by, const double* __restrict bz,
+                  const double* __restrict g, std::size_t n, double px, double py, double pz, double radius,
+                  double cross2, double core2) noexcept {
+  double vx = 0.0, vy = 0.0, vz = 0.0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const double r0x = bx[j] - ax[j], r0y = by[j] - ay[j], r0z = bz[j] - az[j];
+    const double r1x = px - ax[j], r1y = py - ay[j], r1z = pz - az[j];
+    const double r2x = px - bx[j], r2y = py - by[j], r2z = pz - bz[j];
+    const double cx = r1y * r2z - r2y * r1z;
+    const double cy = r2x * r1z - r1x * r2z;
+    const double cz = r1x * r2y - r2x * r1y;
+    const double c2 = cx * cx + cy * cy + cz * cz;
+    if (!(c2 > cross2)) continue;
+    const double r1m = std::sqrt(r1x * r1x + r1y * r1y + r1z * r1z);
+    const double r2m = std::sqrt(r2x * r2x + r2y * r2y + r2z * r2z);
+    double f = 0.0;
+    if (r1m > radius) f = (r0x * r1x + r0y * r1y + r0z * r1z) / r1m;
+    if (r2m > radius) f -= (r0x * r2x + r0y * r2y + r0z * r2z) / r2m;
+    const double k = g[j] * f / (c2 + core2 * (r0x * r0x + r0y * r0y + r0z * r0z));
+    vx += k * cx;
+    vy += k * cy;
+    vz += k * cz;
+  }
+  return {vx, vy, vz};
+}
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define VLMFIG_HAVE_AVX512_KERNEL 1
+// AVX-512 body: 8 segments per step (lane j % 8), fused multiply-adds,
+// masked divisions (inactive lanes are not divided; maskz_sqrt with a full
+// mask avoids GCC 12's -Wuninitialized in _mm512_sqrt_pd), lanes summed at the
+// end in a fixed order. Chosen at run time when the CPU has AVX-512F.
+struct Block {
+  __m512d kx, ky, kz;  // k * (r1 x r2) per lane (0 for inactive lanes)
+};
+
+__attribute__((target("avx512f"), always_inline)) inline Block block_avx512(
+    const double* __restrict ax, const double* __restrict ay, const double* __restrict az,
+    const double* __restrict bx, const double* __restrict by, const double* __restrict bz,
+    const double* __restrict g, __mmask8 m, __m512d PX, __m512d PY, __m512d PZ, __m512d RAD, __m512d CR2,
+    __m512d CO2) noexcept {
+  const __m512d Ax = _mm512_maskz_loadu_pd(m, ax), Ay = _mm512_maskz_loadu_pd(m, ay),
+                Az = _mm512_maskz_loadu_pd(m, az);
+  const __m512d Bx = _mm512_maskz_loadu_pd(m, bx), By = _mm512_maskz_loadu_pd(m, by),
+                Bz = _mm512_maskz_loadu_pd(m, bz);
+  const __m512d G = _mm512_maskz_loadu_pd(m, g);
+  const __m512d r0x = _mm512_sub_pd(Bx, Ax), r0y = _mm512_sub_pd(By, Ay), r0z = _mm512_sub_pd(Bz, Az);
+  const __m512d r1x = _mm512_sub_pd(PX, Ax), r1y = _mm512_sub_pd(PY, Ay), r1z = _mm512_sub_pd(PZ, Az);
+  const __m512d r2x = _mm512_sub_pd(PX, Bx), r2y = _mm512_sub_pd(PY, By), r2z = _mm512_sub_pd(PZ, Bz);
+  const __m512d cx = _mm512_fmsub_pd(r1y, r2z, _mm512_mul_pd(r2y, r1z));
+  const __m512d cy = _mm512_fmsub_pd(r2x, r1z, _mm512_mul_pd(r1x, r2z));
+  const __m512d cz = _mm512_fmsub_pd(r1x, r2y, _mm512_mul_pd(r2x, r1y));
+  const __m512d c2 = _mm512_fmadd_pd(cz, cz, _mm512_fmadd_pd(cy, cy, _mm512_mul_pd(cx, cx)));
+  const __mmask8 full = static_cast<__mmask8>(0xFF);
+  const __m512d r1m =
+      _mm512_maskz_sqrt_pd(full, _mm512_fmadd_pd(r1z, r1z, _mm512_fmadd_pd(r1y, r1y, _mm512_mul_pd(r1x, r1x))));
+  const __m512d r2m =
+      _mm512_maskz_sqrt_pd(full, _mm512_fmadd_pd(r2z, r2z, _mm512_fmadd_pd(r2y, r2y, _mm512_mul_pd(r2x, r2x))));
+  const __m512d d1 = _mm512_fmadd_pd(r0z, r1z, _mm512_fmadd_pd(r0y, r1y, _mm512_mul_pd(r0x, r1x)));
+  const __m512d d2 = _mm512_fmadd_pd(r0z, r2z, _mm512_fmadd_pd(r0y, r2y, _mm512_mul_pd(r0x, r2x)));
+  const __m512d r0s = _mm512_fmadd_pd(r0z, r0z, _mm512_fmadd_pd(r0y, r0y, _mm512_mul_pd(r0x, r0x)));
+  const __mmask8 in1 = _mm512_cmp_pd_mask(r1m, RAD, _CMP_GT_OQ);
+  const __mmask8 in2 = _mm512_cmp_pd_mask(r2m, RAD, _CMP_GT_OQ);
+  const __mmask8 on = static_cast<__mmask8>(_mm512_cmp_pd_mask(c2, CR2, _CMP_GT_OQ) & m);
+  const __m512d q1 = _mm512_maskz_div_pd(in1, d1, r1m);
+  const __m512d q2 = _mm512_maskz_div_pd(in2, d2, r2m);
+  const __m512d k =
+      _mm512_maskz_div_pd(on, _mm512_mul_pd(G, _mm512_sub_pd(q1, q2)), _mm512_fmadd_pd(CO2, r0s, c2));
+  return {_mm512_mul_pd(k, cx), _mm512_mul_pd(k, cy), _mm512_mul_pd(k, cz)};
+}
+
+__mmask8 tail_mask(std::size_t left) noexcept {
+  return left >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << left) - 1u);
+}
+
+__attribute__((target("avx512f"))) Vec3 batch_kernel_avx512(
+    const double* __restrict ax, const double* __restrict ay, const double* __restrict az,
+    const double* __restrict bx, const double* __restrict by, const double* __restrict bz,
+    const double* __restrict g, std::size_t n, double px, double py, double pz, double radius, double cross2,
+    double core2) noexcept {
+  const __m512d PX = _mm512_set1_pd(px), PY = _mm512_set1_pd(py), PZ = _mm512_set1_pd(pz);
+  const __m512d RAD = _mm512_set1_pd(radius), CR2 = _mm512_set1_pd(cross2), CO2 = _mm512_set1_pd(core2);
+  __m512d sx = _mm512_setzero_pd(), sy = _mm512_setzero_pd(), sz = _mm512_setzero_pd();
+  for (std::size_t j = 0; j < n; j += 8) {
+    const Block b = block_avx512(ax + j, ay + j, az + j, bx + j, by + j, bz + j, g + j, tail_mask(n - j), PX, PY,
+                                 PZ, RAD, CR2, CO2);
+    sx = _mm512_add_pd(sx, b.kx);
+    sy = _mm512_add_pd(sy, b.ky);
+    sz = _mm512_add_pd(sz, b.kz);
+  }
+  alignas(64) double lx[8], ly[8], lz[8];
+  _mm512_store_pd(lx, sx);
+  _mm512_store_pd(ly, sy);
+  _mm512_store_pd(lz, sz);
+  Vec3 v{};
+  for (int l = 0; l < 8; ++l) v += Vec3{lx[l], ly[l], lz[l]};
+  return v;
+}
+
+__attribute__((target("avx512f"))) void each_kernel_avx512(
+    const double* __restrict ax, const double* __restrict ay, const double* __restrict az,
+    const double* __restrict bx, const double* __restrict by, const double* __restrict bz,
+    const double* __restrict g, std::size_t n, double px, double py, double pz, double radius, double cross2,
+    double* __restrict ox, double* __restrict oy, double* __restrict oz) noexcept {
+  const __m512d PX = _mm512_set1_pd(px), PY = _mm512_set1_pd(py), PZ = _mm512_set1_pd(pz);
+  const __m512d RAD = _mm512_set1_pd(radius), CR2 = _mm512_set1_pd(cross2), CO2 = _mm512_setzero_pd();
+  const __m512d S = _mm512_set1_pd(0.25 / std::numbers::pi);
+  for (std::size_t j = 0; j < n; j += 8) {
+    const __mmask8 m = tail_mask(n - j);
+    const Block b = block_avx512(ax + j, ay + j, az + j, bx + j, by + j, bz + j, g + j, m, PX, PY, PZ, RAD, CR2, CO2);
+    _mm512_mask_storeu_pd(ox + j, m, _mm512_mul_pd(S, b.kx));
+    _mm512_mask_storeu_pd(oy + j, m, _mm512_mul_pd(S, b.ky));
+    _mm512_mask_storeu_pd(oz + j, m, _mm512_mul_pd(S, b.kz));
+  }
+}
+#endif
+
+bool& simd_flag() noexcept {
+#ifdef VLMFIG_HAVE_AVX512_KERNEL
+  static bool on = __builtin_cpu_supports("avx512f");
+#else
+  static bool on = false;
+#endif
+  return on;
+}
+}  // namespace
+
+bool simd_kernels_available() noexcept {
+#ifdef VLMFIG_HAVE_AVX512_KERNEL
+  return __builtin_cpu_supports("avx512f");
+#else
+  return false;
+#endif
+}
+
+void set_simd_kernels(bool on) noexcept { simd_flag() = on && simd_kernels_available(); }
+bool simd_kernels() noexcept { return simd_flag(); }
+
+Vec3 batch_velocity(const SegmentBatch& b, std::size_t begin, std::size_t end, Vec3 p, KernelCutoffs cut,
+                    double core2) noexcept {
+  if (end <= begin) return {};
+  const double cross2 = cut.cross * cut.cross;
+  Vec3 v;
+#ifdef VLMFIG_HAVE_AVX512_KERNEL
+  if (simd_flag())
+    v = batch_kernel_avx512(b.ax.data() + begin, b.ay.data() + begin, b.az.data() + begin, b.bx.data() + begin,
+                            b.by.data() + begin, b.bz.data() + begin, b.g.data() + begin, end - begin, p.x, p.y,
+                            p.z, cut.radius, cross2, core2);
+  else
+#endif
+    v = batch_kernel(b.ax.data() + begin, b.ay.data() + begin, b.az.data() + begin, b.bx.data() + begin,
+                     b.by.data() + begin, b.bz.data() + begin, b.g.data() + begin, end - begin, p.x, p.y, p.z,
+                     cut.radius, cross2, core2);
+  constexpr double inv4pi = 0.25 / std::numbers::pi;
+  return {inv4pi * v.x, inv4pi * v.y, inv4pi * v.z};
+}
+
+void batch_each(const SegmentBatch& b, std::size_t begin, std::size_t end, Vec3 p, KernelCutoffs cut,
+                std::vector<Vec3>& out) {
+  out.resize(end > begin ? end - begin : 0);
+  if (end <= begin) return;
+  const std::size_t n = end - begin;
+  const double cross2 = cut.cross * cut.cross;
+#ifdef VLMFIG_HAVE_AVX512_KERNEL
+  if (simd_flag()) {
+    thread_local std::vector<double> ox, oy, oz;
+    ox.resize(n);
+    oy.resize(n);
+    oz.resize(n);
+    each_kernel_avx512(b.ax.data() + begin, b.ay.data() + begin, b.az.data() + begin, b.bx.data() + begin,
+                       b.by.data() + begin, b.bz.data() + begin, b.g.data() + begin, n, p.x, p.y, p.z, cut.radius,
+                       cross2, ox.data(), oy.data(), oz.data());
+    for (std::size_t j = 0; j < n; ++j) out[j] = {ox[j], oy[j], oz[j]};
+    return;
+  }
+#endif
+  for (std::size_t j = 0; j < n; ++j) out[j] = batch_velocity(b, begin + j, begin + j + 1, p, cut);
+}
+
+Vec3 semi_infinite_velocity_cored(Vec3 start, Vec3 dir, Vec3 p, KernelCutoffs cut, double core2) noexcept {
+  const Vec3 r1 = p - start;
+  const Vec3 c = cross(dir, r1);
+  const double c2 = dot(c, c);
+  if (!(c2 > cut.cross * cut.cross)) return {};
+  const double r1mag = std::sqrt(dot(r1, r1));
+  double f = 1.0;
+  if (r1mag > cut.radius) f += dot(dir, r1) / r1mag;
+  const double k = 0.25 * f / (std::numbers::pi * (c2 + core2));
   return k * c;
 }
 

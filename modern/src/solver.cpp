@@ -2,6 +2,7 @@
 #include "vlmfig/solver.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace vlmfig {
@@ -25,7 +26,7 @@ SolveStatus DenseSolver::factorize(const Eigen::MatrixXd& a) {
       return st;
     }
   }
-  st.rcond = lu_.rcond();
+  st.rcond = rcond_ = lu_.rcond();
   if (!(st.rcond >= kMinRcond)) {
     std::ostringstream os;
     os << "influence matrix is ill-conditioned (rcond = " << st.rcond << " < " << kMinRcond << ")";
@@ -53,7 +54,39 @@ SolveStatus DenseSolver::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) c
     return st;
   }
   st.ok = true;
-  st.rcond = lu_.rcond();
+  st.rcond = rcond_;  // estimated once, by factorize
+  return st;
+}
+
+SolveStatus DenseSolver::refine(const Eigen::MatrixXd& a, const Eigen::VectorXd& rhs, Eigen::VectorXd& x,
+                                int& steps, int max_steps) const {
+  SolveStatus st;
+  steps = 0;
+  if (!ok_ || a.rows() != lu_.rows() || a.cols() != lu_.cols() || rhs.size() != a.rows()) {
+    st.message = "refine called without a matching factorisation";
+    return st;
+  }
+  if (x.size() != rhs.size() || !x.allFinite()) x = lu_.solve(rhs);
+  const double anorm = a.cwiseAbs().rowwise().sum().maxCoeff();
+  const double bnorm = rhs.lpNorm<Eigen::Infinity>();
+  double previous = std::numeric_limits<double>::infinity();
+  for (;;) {
+    const Eigen::VectorXd r = rhs - a * x;
+    const double eta = r.lpNorm<Eigen::Infinity>() / (anorm * x.lpNorm<Eigen::Infinity>() + bnorm);
+    if (!std::isfinite(eta)) {
+      st.message = "refinement diverged";
+      return st;
+    }
+    if (eta <= kRefineTolerance) break;
+    if (steps >= max_steps || !(eta < 0.5 * previous)) {
+      st.message = "refinement stalled";
+      return st;
+    }
+    previous = eta;
+    x += lu_.solve(r);
+    ++steps;
+  }
+  st.ok = true;  // rcond: not estimated here (it is the factorised matrix's)
   return st;
 }
 

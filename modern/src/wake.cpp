@@ -56,23 +56,40 @@ double move_node(WakeLine& line, int k, Vec3 induced,
   const double v1mag = mag(vec1);
   const double v2mag = mag(vec2);
   vec2 = {vec2.x / v2mag, vec2.y / v2mag, vec2.z / v2mag};
+  // Reference: the angle is measured against the direction the node would
+  // take without under-relaxation, after the ground safeguard (a node held
+  // off the ground cannot align with a velocity pointing into it; at the
+  // fixed point the line no longer moves and its angle is zero).
+  Vec3 measure = vec2;
   if (traced && opt.arc_length) {
     const Vec3 prev_new = k == 1 ? line.te : line.nodes[kk - 1];
-    Vec3 target = prev_new + wakdel * vec2;
-    if (opt.ground) {
-      const double hp = height_above_ground(prev_new, *opt.ground);
-      const double ht = height_above_ground(target, *opt.ground);
-      if (ht < 0.5 * hp) target += (0.5 * hp - ht) * opt.ground->normal;
+    auto safeguarded = [&](Vec3 dir) {
+      Vec3 target = prev_new + wakdel * dir;
+      if (opt.ground) {
+        const double hp = height_above_ground(prev_new, *opt.ground);
+        const double ht = height_above_ground(target, *opt.ground);
+        if (ht < 0.5 * hp) target += (0.5 * hp - ht) * opt.ground->normal;
+      }
+      return target;
+    };
+    const Vec3 full = safeguarded(vec2);
+    {
+      const Vec3 d = full - prev_new;
+      const double dm = std::sqrt(dot(d, d));
+      if (dm > 0.0) measure = {d.x / dm, d.y / dm, d.z / dm};
     }
-    Vec3 next = old[kk] + opt.relaxation * (target - old[kk]);
-    if (opt.ground) {
-      // The relaxed point lies between two points above the ground; keep
-      // the same margin relative to the (moved) upstream node.
-      const double hp = height_above_ground(prev_new, *opt.ground);
-      const double hn = height_above_ground(next, *opt.ground);
-      if (hn < 0.5 * hp) next += (0.5 * hp - hn) * opt.ground->normal;
+    // Under-relaxation of the step DIRECTION (not of the position): the
+    // node stays one arc-length step from its moved upstream neighbour, so
+    // the traced line keeps its node spacing while its direction turns by
+    // the fraction `relaxation` towards the local velocity.
+    Vec3 target = full;
+    if (opt.relaxation < 1.0 && v1mag > 0.0) {
+      const Vec3 d1{vec1.x / v1mag, vec1.y / v1mag, vec1.z / v1mag};
+      const Vec3 d = d1 + opt.relaxation * (vec2 - d1);
+      const double dm = std::sqrt(dot(d, d));
+      if (dm > 0.0) target = safeguarded({d.x / dm, d.y / dm, d.z / dm});
     }
-    line.nodes[kk] = next;
+    line.nodes[kk] = target;
   } else if (traced) {
     const Vec3 prev_new = k == 1 ? line.te : line.nodes[kk - 1];
     line.nodes[kk] = {prev_new.x + wakdel, prev_new.y + vec2.y * wakdel / vec2.x,
@@ -81,7 +98,7 @@ double move_node(WakeLine& line, int k, Vec3 induced,
     const Vec3 o = line.original[kk];
     line.nodes[kk] = {o.x, o.y + vec2.y * wakdel / vec2.x, o.z + vec2.z * wakdel / vec2.x};
   }
-  double check = (vec1.x * vec2.x + vec1.y * vec2.y + vec1.z * vec2.z) / v1mag;
+  double check = (vec1.x * measure.x + vec1.y * measure.y + vec1.z * measure.z) / v1mag;
   if (opt.arc_length) check = std::clamp(check, -1.0, 1.0);  // rounding above 1 is not an angle
   const double chek = std::fabs(1.0 - check);
   return chek < static_cast<double>(0.000000001f) ? 0.0 : std::acos(check);
@@ -121,7 +138,9 @@ bool WakeRelaxer::pass(Wake& wake, const StationVelocities& vel, double alpha_ra
       }
     }
   }
-  if (all_nodes) return check && max_angle_rad < cod_;
+  // Reference: the last allowed pass counts too (the listing's NCOUNT <
+  // NCMAX gate only limits its sticky flags).
+  if (all_nodes) return max_angle_rad < cod_;
   return done;
 }
 

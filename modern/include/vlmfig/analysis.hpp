@@ -71,6 +71,19 @@ struct Result {
   std::vector<PointResult> points;
 };
 
+// Wall time of each phase of one operating point, summed over its wake
+// iterations (benchmarks, reports/performance.md).
+struct PhaseTimes {
+  double influence_s = 0.0;        // influence-matrix assembly
+  double factorisation_s = 0.0;    // LU factorisations
+  double solve_s = 0.0;            // triangular solves and refinement
+  double wake_velocities_s = 0.0;  // induced velocities at the wake stations
+  double wake_update_s = 0.0;      // node moves and the convergence test
+  double loads_s = 0.0;            // suction-analogy velocities and loads
+  int factorisations = 0;
+  int refinement_steps = 0;        // preconditioned corrections (solver.hpp refine)
+};
+
 // Everything computed for one operating point (for tests and diagnostics).
 struct PointSolution {
   PlanformGeometry planform;  // root chords
@@ -80,6 +93,7 @@ struct PointSolution {
   Loads loads;
   WakeConvergence wake_record;
   double rcond = 0.0;         // of the last factorisation
+  PhaseTimes times;
 };
 
 // Factorisations that can be reused between operating points. With a flat

@@ -66,4 +66,63 @@ std::vector<Vec3> induced_velocities(const Lattice& lat, const Wake& wake, const
                                      const Eigen::VectorXd& gamma, const WakeClosure& closure,
                                      std::span<const Vec3> points, std::span<const int> exclude_strip);
 
+// ---- Reference fast path (Model::variant == reference) -------------------
+//
+// The same vortex system as above, evaluated with the batch kernel
+// (kernels.hpp: sqrt, structure of arrays). Results equal the scalar path to
+// round-off; the legacy variant keeps the scalar path (bit-for-bit with the
+// 1990 arithmetic). Two structural savings:
+//  * the wing part of the matrix (bound vortices, legs up to the trailing
+//    edge) is dotted with the normals once and kept; a wake iteration only
+//    adds the wake part, which depends on the strip alone: column c of
+//    strip i gets n_r . (v_left_line(i) - v_right_line(i));
+//  * a right trailing line of strip i that coincides with the left line of
+//    strip i+1 (the usual case: shared vortex-lattice edge, moved with the
+//    same station velocities) is evaluated once; for the wake velocities the
+//    two are one vortex with the difference of their circulations.
+
+// Every vortex segment (with its images) and circulation of the system.
+struct VortexSystem {
+  SegmentBatch segments;             // finite segments with images
+  std::vector<Vec3> closure_start;   // semi-infinite closures (with images)
+  std::vector<Vec3> closure_dir;
+  std::vector<double> closure_g;
+  // Bound vortices of strip i (with images) are segments
+  // [bound_begin[i], bound_begin[i+1]) (for exclude_strip).
+  std::vector<std::size_t> bound_begin;
+};
+
+// all_bound_vortices = false: only the last bound vortex (Q5, legacy
+// quirk, still selectable in the reference variant).
+VortexSystem make_vortex_system(const Lattice& lat, const Wake& wake, const ImageSet& images,
+                                const Eigen::VectorXd& gamma, bool all_bound_vortices, const WakeClosure& closure);
+
+// Velocity at p of the whole system; core2 = squared vortex-core radius
+// (0: none; Model::wake_vortex_core, kernels.hpp).
+Vec3 system_velocity(const VortexSystem& s, Vec3 p, KernelCutoffs cut, double core2 = 0.0);
+
+class FastInfluence {
+ public:
+  FastInfluence(const Lattice& lat, const ImageSet& images, std::span<const double> deltd, double dihedral_rad);
+  // Whether this assembler was built for these normals.
+  bool matches(std::span<const double> deltd) const;
+  // a is resized to N x N.
+  void matrix(const Wake& wake, const WakeClosure& closure, Eigen::MatrixXd& a) const;
+
+ private:
+  const Lattice* lat_;
+  ImageSet images_;
+  std::vector<double> deltd_;
+  std::vector<Vec3> normals_;
+  Eigen::MatrixXd wing_;  // n_r . (wing part of horseshoe c)
+};
+
+StationVelocities station_velocities_fast(const Lattice& lat, const Wake& wake, const ImageSet& images,
+                                          const Eigen::VectorXd& gamma, bool all_bound_vortices,
+                                          const WakeClosure& closure, double core_radius = 0.0);
+
+std::vector<Vec3> induced_velocities_fast(const Lattice& lat, const Wake& wake, const ImageSet& images,
+                                          const Eigen::VectorXd& gamma, const WakeClosure& closure,
+                                          std::span<const Vec3> points, std::span<const int> exclude_strip);
+
 }  // namespace vlmfig

@@ -13,6 +13,9 @@
 // to mirror the Fortran x**.5.
 #pragma once
 
+#include <cstddef>
+#include <vector>
+
 #include "vlmfig/vec3.hpp"
 
 namespace vlmfig {
@@ -44,5 +47,60 @@ Vec3 segment_velocity(const Segment& s, Vec3 p, KernelCutoffs cut) noexcept;
 // (limit of segment_velocity as |B| -> infinity). Used only by the
 // reference model's semi-infinite wake.
 Vec3 semi_infinite_velocity(Vec3 start, Vec3 dir, Vec3 p, KernelCutoffs cut) noexcept;
+
+// ---- Reference fast path (not used by the legacy variant) ----------------
+//
+// The same law evaluated over many segments at once, structure of arrays,
+// magnitudes by std::sqrt (correctly rounded; pow(x, .5) may differ in the
+// last bit, which the legacy variant must reproduce, so it keeps the scalar
+// kernel above). The cut-offs are applied to squared magnitudes
+// (|r1 x r2|^2 <= cross^2 etc.), the same test up to rounding.
+//
+// Optional vortex core (Model::wake_vortex_core): with d the distance of p
+// from the segment's line, 1/d^2 is replaced by 1/(d^2 + delta^2), i.e.
+// |r1 x r2|^2 by |r1 x r2|^2 + delta^2 |r0|^2 (the algebraic core of
+// Scully / Vatistas n = 1: the swirl velocity grows linearly inside the
+// core and is Gamma/(2 pi d) outside it).
+// Core radius delta of Model::wake_vortex_core, root chords (0.14 of the
+// 70 deg delta's semi-span, inside the 0.05..0.25 range of Krasny's
+// vortex-sheet desingularisation, J. Fluid Mech. 167, 1986). Fixed in root
+// chords, not tied to the lattice, so that the desingularised problem has a
+// lattice-independent limit. 0.025 converged up to 20 x 20 but needed 40
+// iterations at 40 x 40 (docs/performance.md).
+inline constexpr double kWakeCoreRadius = 0.05;
+
+struct SegmentBatch {
+  std::vector<double> ax, ay, az, bx, by, bz, g;  // endpoints A, B; circulation
+  void push(const Segment& s, double strength);
+  void clear() noexcept;
+  std::size_t size() const noexcept { return g.size(); }
+};
+
+// sum_j g_j v_j(p) over segments [begin, end) of the batch.
+Vec3 batch_velocity(const SegmentBatch& b, std::size_t begin, std::size_t end, Vec3 p, KernelCutoffs cut,
+                    double core2 = 0.0) noexcept;
+
+// Velocity of every segment [begin, end) separately (no core), g included.
+void batch_each(const SegmentBatch& b, std::size_t begin, std::size_t end, Vec3 p, KernelCutoffs cut,
+                std::vector<Vec3>& out);
+
+// Semi-infinite vortex with the same core treatment (see semi_infinite_velocity).
+Vec3 semi_infinite_velocity_cored(Vec3 start, Vec3 dir, Vec3 p, KernelCutoffs cut, double core2) noexcept;
+
+// The batch kernel runs an AVX-512 body when the CPU has AVX-512F (8
+// segments per step, fused multiply-adds, lane sums added at the end), else
+// a portable loop: the two agree to round-off, not bit for bit (results on
+// one machine never depend on the thread count). set_simd_kernels(false)
+// forces the portable loop (tests, benchmarks).
+bool simd_kernels_available() noexcept;
+void set_simd_kernels(bool on) noexcept;
+bool simd_kernels() noexcept;
+
+// Floating-point operations of the batch kernel per segment, counting every
+// add, multiply, sqrt and division as one (an FMA as two): 9 for r0, r1,
+// r2; 9 cross product; 5 |c|^2; 10 |r1|^2, |r2|^2; 2 sqrt; 10 dot
+// products; 2 divisions; 1 difference; 5 |r0|^2; 2 core; 1 times Gamma;
+// 1 division; 6 accumulation.
+inline constexpr int kBatchFlopsPerSegment = 63;
 
 }  // namespace vlmfig

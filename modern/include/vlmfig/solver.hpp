@@ -26,9 +26,22 @@ class DenseSolver {
   // solved against one factorisation.
   SolveStatus solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) const;
   bool factorized() const noexcept { return ok_; }
+  // Solve a x = rhs for a matrix `a` close to the factorised one (a later
+  // wake iteration) by iterative refinement preconditioned with the current
+  // factorisation: x <- x + LU^-1 (rhs - a x), starting from the x given
+  // (e.g. the previous circulation). Succeeds when the normwise backward
+  // error |rhs - a x|_inf / (|a|_inf |x|_inf + |rhs|_inf) is below
+  // kRefineTolerance (a direct LU solve reaches ~1e-16); fails, without
+  // touching the factorisation, when it stops contracting (halving per
+  // step) or after max_steps: the caller re-factors `a`. steps = number of
+  // preconditioned corrections applied.
+  static constexpr double kRefineTolerance = 1e-14;
+  SolveStatus refine(const Eigen::MatrixXd& a, const Eigen::VectorXd& rhs, Eigen::VectorXd& x, int& steps,
+                     int max_steps = 30) const;
 
  private:
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  double rcond_ = 0.0;
   bool ok_ = false;
 };
 

@@ -44,7 +44,10 @@ struct TraceOptions {
   // the local velocity direction (arc-length steps: no division by the x
   // velocity, so reversed or vertical local flow cannot blow a node away).
   bool arc_length = false;
-  // Under-relaxation: new = old + relaxation * (traced - old).
+  // Under-relaxation of the step direction: d = normalise(d_old +
+  // relaxation * (d_velocity - d_old)); node k = node k-1 + spacing * d
+  // (relaxing positions instead breaks the arc-length structure and was
+  // found to stall the reference iteration: docs/performance.md).
   double relaxation = 1.0;
   // Ground plane: a traced node may not come closer to the ground than
   // half the height of the node upstream of it (the image system makes the

@@ -1,0 +1,99 @@
+// vlmfig_bench.cpp - Google Benchmark micro-benchmarks of the hot kernels
+// (docs/performance.md). Counters: "seg/s" segment evaluations per second,
+// "FLOP/s" with kBatchFlopsPerSegment floating-point operations each.
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "vlmfig/analysis.hpp"
+#include "vlmfig/influence.hpp"
+#include "vlmfig/kernels.hpp"
+#include "vlmfig/parallel.hpp"
+
+namespace {
+
+vlmfig::SegmentBatch random_batch(std::size_t n) {
+  vlmfig::SegmentBatch b;
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t i = 0; i < n; ++i) b.push({{u(rng), u(rng), u(rng)}, {u(rng), u(rng), u(rng)}}, u(rng));
+  return b;
+}
+
+// One core: the batch kernel over 4096 segments per point.
+void BM_BatchKernel(benchmark::State& state) {
+  const auto b = random_batch(4096);
+  vlmfig::Vec3 p{0.1, 0.2, 0.3}, acc{};
+  for (auto _ : state) {
+    acc += vlmfig::batch_velocity(b, 0, b.size(), p, vlmfig::kWakeCutoffs);
+    p.x += 1e-9;
+    benchmark::DoNotOptimize(acc);
+  }
+  const double segs = static_cast<double>(state.iterations()) * static_cast<double>(b.size());
+  state.counters["seg/s"] = benchmark::Counter(segs, benchmark::Counter::kIsRate);
+  state.counters["FLOP/s"] = benchmark::Counter(segs * vlmfig::kBatchFlopsPerSegment, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_BatchKernel);
+
+// One core: the legacy scalar kernel (pow(x, .5), one segment per call).
+void BM_LegacyKernel(benchmark::State& state) {
+  const auto b = random_batch(4096);
+  vlmfig::Vec3 p{0.1, 0.2, 0.3}, acc{};
+  for (auto _ : state) {
+    for (std::size_t j = 0; j < b.size(); ++j)
+      acc += b.g[j] * vlmfig::segment_velocity({{b.ax[j], b.ay[j], b.az[j]}, {b.bx[j], b.by[j], b.bz[j]}}, p,
+                                               vlmfig::kWakeCutoffs);
+    p.x += 1e-9;
+    benchmark::DoNotOptimize(acc);
+  }
+  const double segs = static_cast<double>(state.iterations()) * static_cast<double>(b.size());
+  state.counters["seg/s"] = benchmark::Counter(segs, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_LegacyKernel);
+
+vlmfig::Case delta_case(int n, vlmfig::WakeModel wm) {
+  vlmfig::Case c;
+  c.planform.leading_edge_sweep_deg = {70.0};
+  c.lattice.chordwise = n;
+  c.lattice.spanwise = n;
+  c.wake.model = wm;
+  c.wake.nodes = 2 * n;
+  c.wake.node_spacing = 1.0 / n;
+  c.wake.max_iterations = 60;
+  c.flight.alpha_deg = {15.0};
+  c.flight.height_over_span = {0.3};
+  return c;
+}
+
+// All cores: one flat-wake point in ground effect (assembly + LU + loads).
+void BM_FlatPoint(benchmark::State& state) {
+  vlmfig::set_thread_count(0);
+  const auto c = delta_case(static_cast<int>(state.range(0)), vlmfig::WakeModel::flat);
+  const auto op = vlmfig::operating_points(c).at(0);
+  for (auto _ : state) benchmark::DoNotOptimize(vlmfig::solve_point(c, op).loads.CL);
+  state.counters["unknowns"] = static_cast<double>(state.range(0) * state.range(0));
+}
+BENCHMARK(BM_FlatPoint)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+
+// All cores: the station (wake-node) velocities of a flat wake, n x n lattice.
+void BM_StationVelocities(benchmark::State& state) {
+  vlmfig::set_thread_count(0);
+  const auto c = delta_case(static_cast<int>(state.range(0)), vlmfig::WakeModel::flat);
+  const auto s = vlmfig::solve_point(c, vlmfig::operating_points(c).at(0));
+  vlmfig::ImageSet images;
+  images.ground = vlmfig::make_ground_plane(0.3 * s.planform.span, 15.0 * 3.14159265358979 / 180.0, true);
+  const vlmfig::WakeClosure closure{true, {0.9659258262890683, 0.0, 0.25881904510252074}};
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        vlmfig::station_velocities_fast(s.lattice, s.wake, images, s.gamma, true, closure, vlmfig::kWakeCoreRadius));
+  const auto sys = vlmfig::make_vortex_system(s.lattice, s.wake, images, s.gamma, true, closure);
+  const double points = static_cast<double>((s.lattice.nspan + 1) * (c.wake.nodes + 1));
+  const double segs = static_cast<double>(state.iterations()) * points * static_cast<double>(sys.segments.size());
+  state.counters["seg/s"] = benchmark::Counter(segs, benchmark::Counter::kIsRate);
+  state.counters["FLOP/s"] = benchmark::Counter(segs * vlmfig::kBatchFlopsPerSegment, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_StationVelocities)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -126,7 +126,40 @@ struct PointRef {
   double* slope;  // non-null for control points (LOT/LOW == 1)
 };
 
-void perpte(const TeFlap& f, PointRef pt, double di) {
+// How a flapped point is moved (Model::flap_rotation_exact, Q16).
+struct FlapMotion {
+  bool exact = false;
+  // dz/dy of the wing's reference surface: tan(DI) when the dihedral is in
+  // the geometry (Q17), else 0. The hinge lies in that surface.
+  double tan_dihedral = 0.0;
+};
+
+// Q16 exact: rotate the point by theta about the hinge line through
+// (hx, hy) with plan direction dx/dy = tan_f, lifted into the wing's
+// reference surface z = y tan(DI) (or z = 0). theta > 0 lowers the points
+// aft of the hinge. Rodrigues' formula keeps the distance to the hinge line.
+// The control-point slope dz/dx (at fixed y) becomes that of the rotated
+// surface: its normal is the rotated normal (-s, -tan(DI), 1) of the
+// unrotated surface, s = dz/dx.
+void rotate_about_hinge(PointRef pt, double hx, double hy, double tan_f, double theta, const FlapMotion& mo) {
+  const Vec3 a{hx, hy, hy * mo.tan_dihedral};
+  const Vec3 d{tan_f, 1.0, mo.tan_dihedral};
+  const Vec3 u = (1.0 / std::sqrt(dot(d, d))) * d;
+  const double c = std::cos(theta), s = std::sin(theta);
+  auto rot = [&](Vec3 v) { return c * v + s * cross(u, v) + ((1.0 - c) * dot(u, v)) * u; };
+  *pt.p = a + rot(*pt.p - a);
+  if (pt.slope) {
+    const Vec3 nrm = rot(Vec3{-*pt.slope, -mo.tan_dihedral, 1.0});
+    // |theta| < 90 deg (case validation) keeps the rotated normal upward.
+    *pt.slope = -nrm.x / nrm.z;
+  }
+}
+
+void perpte(const TeFlap& f, PointRef pt, double di, const FlapMotion& mo) {
+  if (mo.exact) {
+    rotate_about_hinge(pt, f.toutx, f.touty, f.tan_f, f.delta, mo);
+    return;
+  }
   const double x = pt.p->x, y = pt.p->y;
   double perx = f.toutx + (y - f.touty) * f.tan_f;
   perx = perx + x * f.tan_f * f.tan_f;
@@ -137,13 +170,20 @@ void perpte(const TeFlap& f, PointRef pt, double di) {
   if (pt.slope) *pt.slope = *pt.slope - std::tan(f.delta) * f.cos_f;
 }
 
-void flapte_point(const TeFlap& f, PointRef pt, double di) {
-  const double x = pt.p->x, y = pt.p->y;
+// The region tests use the undeflected plan position `at` (an exact
+// rotation moves x and y; the lowering of the listing does not).
+void flapte_point(const TeFlap& f, Vec3 at, PointRef pt, double di, const FlapMotion& mo) {
+  const double x = at.x, y = at.y;
   const double xum = f.tix + (y - f.tiy) * f.tan_f;
-  if (x >= xum && y >= f.tiy && y <= f.toy) perpte(f, pt, di);
+  if (x >= xum && y >= f.tiy && y <= f.toy) perpte(f, pt, di, mo);
 }
 
-void perple(const LeFlap& f, PointRef pt, double di) {
+void perple(const LeFlap& f, PointRef pt, double di, const FlapMotion& mo) {
+  if (mo.exact) {
+    // Points ahead of the hinge go down for delta > 0.
+    rotate_about_hinge(pt, f.flinx, f.fliny, f.tan_f, -f.delta, mo);
+    return;
+  }
   const double x = pt.p->x, y = pt.p->y;
   double perx = (y - f.funpty) * f.tan_f + f.funptx;
   perx = perx + x * f.tan_f * f.tan_f;
@@ -155,22 +195,22 @@ void perple(const LeFlap& f, PointRef pt, double di) {
 }
 
 // FLAPLE regions 1-3 for flap ja (1-based) of the sorted list.
-void flaple_point(const std::vector<LeFlap>& fl, std::size_t ja, std::size_t numedgl, int ilign,
-                  PointRef pt, double di) {
+void flaple_point(const std::vector<LeFlap>& fl, std::size_t ja, std::size_t numedgl, int ilign, Vec3 at,
+                  PointRef pt, double di, const FlapMotion& mo) {
   const LeFlap& f = fl[ja - 1];
-  const double x = pt.p->x, y = pt.p->y;
+  const double x = at.x, y = at.y;
   // Region 1
-  if (ilign == 1 && ja == 1 && x <= f.flinx) perple(f, pt, di);
+  if (ilign == 1 && ja == 1 && x <= f.flinx) perple(f, pt, di, mo);
   if (ja != 1 || ilign != 1) {
     if (x <= f.flinx && x >= f.flux) {
       const double yum = f.fliny + (f.flinx - x) * f.tan_f;
-      if (y >= yum) perple(f, pt, di);
+      if (y >= yum) perple(f, pt, di, mo);
     }
   }
   // Region 2
   if (x >= f.flinx && x <= f.foutx) {
     const double yum = f.fliny + (x - f.flinx) / f.tan_f;
-    if (y >= yum) perple(f, pt, di);
+    if (y >= yum) perple(f, pt, di, mo);
   }
   // Region 3
   if (x >= f.foutx) {
@@ -178,17 +218,17 @@ void flaple_point(const std::vector<LeFlap>& fl, std::size_t ja, std::size_t num
       const double xum = f.flinx + (f.fouty - f.fliny) * f.tan_f;
       if (x <= xum) {
         const double yum = f.fouty + (x - xum) / f.tan_f;
-        if (y >= yum) perple(f, pt, di);
+        if (y >= yum) perple(f, pt, di, mo);
       }
     } else if (x <= f.funptx && ja < fl.size()) {
       const LeFlap& n = fl[ja];
       const double yum = (x - f.flinx) / f.tan_f + f.fliny;
       if (y > yum) {
         if (x <= n.flux) {
-          perple(f, pt, di);
+          perple(f, pt, di, mo);
         } else {
           const double yum2 = n.fluy - (x - n.flux) * n.tan_f;
-          if (y <= yum2) perple(f, pt, di);
+          if (y <= yum2) perple(f, pt, di, mo);
         }
       }
     }
@@ -234,9 +274,26 @@ LeFlap make_le_flap(const FlapInput& in, const PlanformGeometry& g) {
 
 }  // namespace
 
+void apply_dihedral(Lattice& lat, const PlanformGeometry& g) {
+  const double t = std::tan(g.dihedral_rad);
+  auto lift = [t](Vec3& p) { p.z += std::fabs(p.y) * t; };
+  for (std::size_t n = 0; n < lat.size(); ++n) {
+    lift(lat.control[n]);
+    lift(lat.left[n]);
+    lift(lat.right[n]);
+  }
+  for (auto& p : lat.te_left) lift(p);
+  for (auto& p : lat.te_right) lift(p);
+}
+
 void deflect_flaps(Lattice& lat, const PlanformGeometry& g, std::span<const FlapInput> flaps,
                    const Model& m) {
   const double di = g.dihedral_rad;
+  if (m.dihedral_in_geometry) apply_dihedral(lat, g);
+  const FlapMotion mo{m.flap_rotation_exact, m.dihedral_in_geometry ? std::tan(di) : 0.0};
+  // Undeflected positions for the region tests.
+  const Lattice at = (mo.exact && !flaps.empty()) ? lat : Lattice{};
+  const Lattice& orig = mo.exact ? at : lat;
   // ---- FLAPLE (inboard to outboard order) ----
   std::vector<FlapInput> le;
   for (const auto& f : flaps)
@@ -255,9 +312,9 @@ void deflect_flaps(Lattice& lat, const PlanformGeometry& g, std::span<const Flap
       for (int i = 0; i < lat.nspan; ++i)
         for (int k = 0; k < lat.nchord; ++k) {
           const std::size_t id = lat.index(k, i);
-          flaple_point(lf, ja, numedgl, ilign, {&lat.control[id], &lat.dzdx[id]}, di);
-          flaple_point(lf, ja, numedgl, ilign, {&lat.left[id], nullptr}, di);
-          flaple_point(lf, ja, numedgl, ilign, {&lat.right[id], nullptr}, di);
+          flaple_point(lf, ja, numedgl, ilign, orig.control[id], {&lat.control[id], &lat.dzdx[id]}, di, mo);
+          flaple_point(lf, ja, numedgl, ilign, orig.left[id], {&lat.left[id], nullptr}, di, mo);
+          flaple_point(lf, ja, numedgl, ilign, orig.right[id], {&lat.right[id], nullptr}, di, mo);
         }
   }
   // ---- FLAPTE ----
@@ -277,13 +334,13 @@ void deflect_flaps(Lattice& lat, const PlanformGeometry& g, std::span<const Flap
     for (int i = 0; i < lat.nspan; ++i) {
       for (int k = 0; k < lat.nchord; ++k) {
         const std::size_t id = lat.index(k, i);
-        flapte_point(f, {&lat.control[id], &lat.dzdx[id]}, di);
-        flapte_point(f, {&lat.left[id], nullptr}, di);
-        flapte_point(f, {&lat.right[id], nullptr}, di);
+        flapte_point(f, orig.control[id], {&lat.control[id], &lat.dzdx[id]}, di, mo);
+        flapte_point(f, orig.left[id], {&lat.left[id], nullptr}, di, mo);
+        flapte_point(f, orig.right[id], {&lat.right[id], nullptr}, di, mo);
         if (k == k_te) {
           const std::size_t ii = static_cast<std::size_t>(i);
-          flapte_point(f, {&lat.te_left[ii], nullptr}, di);
-          flapte_point(f, {&lat.te_right[ii], nullptr}, di);
+          flapte_point(f, orig.te_left[ii], {&lat.te_left[ii], nullptr}, di, mo);
+          flapte_point(f, orig.te_right[ii], {&lat.te_right[ii], nullptr}, di, mo);
         }
       }
     }

@@ -7,23 +7,33 @@ namespace vlmfig {
 
 Loads compute_loads(const Lattice& lat, const PlanformGeometry& g, const Eigen::VectorXd& gamma,
                     std::span<const double> wi, double alpha_rad, const MomentReference& ref,
-                    const Model& m, const UnitSolution* unit) {
+                    const Model& m, const UnitSolution* unit, std::span<const Vec3> bound_velocity) {
   Loads out;
   const double ca = std::cos(alpha_rad);
   const double sa = std::sin(alpha_rad);
   double clift = 0.0, totkp = 0.0, csuck = 0.0, ppit = 0.0, vpit = 0.0, kv_limit = 0.0;
+  const bool near_field = m.potential_force_near_field && bound_velocity.size() == lat.size();
   for (int j = 0; j < lat.nspan; ++j) {
     const std::size_t jj = static_cast<std::size_t>(j);
     const double weight = 4.0 * lat.strip_width[jj] / g.area;  // WEIGHT = 4.0*DELY/AIREA
-    double clispn = 0.0, cl_strip = 0.0, pp_strip = 0.0;
+    double clispn = 0.0, cl_strip = 0.0, pp_strip = 0.0, normal_strip = 0.0;
     for (int l = 0; l < lat.nchord; ++l) {
       const std::size_t id = lat.index(l, j);
       const double gam = gamma(static_cast<Eigen::Index>(id));
-      cl_strip = gam * ca * ca + cl_strip;
       clispn = gam + clispn;
       const double xarm = m.moment_arm_at_bound_vortex ? 0.5 * (lat.left[id].x + lat.right[id].x)
                                                        : lat.control[id].x;
-      pp_strip = gam * ca * (ref.moment_x - xarm) + pp_strip;
+      if (near_field) {
+        const Vec3 seg = lat.right[id] - lat.left[id];
+        const Vec3 v = bound_velocity[id];
+        const double normal = gam * ((ca + v.x) * seg.y - v.y * seg.x) / seg.y;  // (V x l)_z / l_y
+        normal_strip += normal;
+        cl_strip += normal * ca;
+        pp_strip += normal * (ref.moment_x - xarm);
+      } else {
+        cl_strip = gam * ca * ca + cl_strip;
+        pp_strip = gam * ca * (ref.moment_x - xarm) + pp_strip;
+      }
     }
     const double y = lat.strip_y[jj];  // CORE = YCP(1,J)
     const double xwee = g.leading_edge_angle(y);
@@ -39,7 +49,7 @@ Loads compute_loads(const Lattice& lat, const PlanformGeometry& g, const Eigen::
     double g1 = 0.0;
     if (limit)
       for (int l = 0; l < lat.nchord; ++l) g1 += unit->gamma(static_cast<Eigen::Index>(lat.index(l, j)));
-    s.kp = limit ? g1 * weight : clispn * weight / sa;
+    s.kp = limit ? g1 * weight : near_field ? normal_strip * weight / (sa * ca) : clispn * weight / sa;
     s.cl_vortex = temvit * weight;
     out.strips.push_back(s);
     clift += cl_strip * weight;

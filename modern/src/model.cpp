@@ -45,10 +45,20 @@ constexpr std::array kSwitches{
     ModelSwitch{"wake_convergence_all_nodes", &Model::wake_convergence_all_nodes,
                 "wake converged when all node angles of one pass are below tolerance (legacy: sticky flags)",
                 true},
+    ModelSwitch{"wake_vortex_core", &Model::wake_vortex_core,
+                "wake-node velocities with a vortex core of 0.05 root chords (legacy: singular line "
+                "vortices)",
+                true},
     ModelSwitch{"flap_rotation_exact", &Model::flap_rotation_exact,
-                "rotate flapped points about the hinge (legacy: lowered only)", false},
+                "rotate flapped points about the hinge line, slopes from the rotated surface (legacy: "
+                "lowered only)",
+                true},
     ModelSwitch{"dihedral_in_geometry", &Model::dihedral_in_geometry,
-                "dihedral in the lattice geometry (legacy: normals only)", false},
+                "dihedral in the lattice geometry, z += |y| tan(DI) (legacy: normals only)", true},
+    ModelSwitch{"potential_force_near_field", &Model::potential_force_near_field,
+                "in ground effect, potential normal force from the Kutta-Joukowski force with the velocity the "
+                "ground images induce at each bound vortex (legacy: free stream only, eq. 2.25)",
+                true},
 };
 }  // namespace
 

@@ -211,23 +211,25 @@ TEST(ReferenceAvl, GroundEffectOnThe70DegDeltaAgainstAvl) {
   // AVL 3.40 (validation_data/avl_3p40_delta70), alpha 10 deg, fixed wake:
   // CLp(h)/CLp(inf) - 1 at h/b 0.2, 0.3, 0.5; band +-30 % of AVL's increment.
   //
-  // NOT MET: issue 4 asks for this band against AVL's model T (plate pitched
-  // about the apex, root TE at h, horizontal legs), which is our geometry.
-  // Our increments are 1.30-1.49 x model T's, with the free-stream flat wake
-  // as with the relaxed one; the Fortran port's exact-image what-if build
-  // (vlmfig-legacy-alt-whatif-exact-image, an independent implementation of
-  // the same reflection) gives the same ratios (1.215 / 1.123 / 1.053 on
-  // 10 x 9, flat wake), so the difference is not a coding error of the image.
-  // It matches a shift of AVL T's heights by about +0.045 c0 (0.26 c0 sin a).
-  // Likely cause (a hypothesis, not yet verified by emulating it): AVL's
-  // horseshoe legs leave every bound vortex horizontally at that vortex's own
-  // height, up to c0 sin a above the trailing edge on the pitched plate,
-  // whereas VLM-FIG's legs follow the surface to the trailing edge and shed
-  // the whole trailing vorticity at height h: nearer the ground, so a larger
-  // increment. Until that is settled the T comparison is only printed
-  // (issue 4 is left open on it). What is asserted is agreement with AVL's model P (ground
-  // parallel to the chord), chosen AFTER seeing the numbers: a regression
-  // guard, not the validation the issue asks for.
+  // Model T (plate pitched about the apex, root TE at h, horizontal legs)
+  // is our geometry. With eq. 2.25's potential lift (sum W Gamma cos^2 a, free
+  // stream only; the legacy form, potential_force_near_field = false) our
+  // increments were 1.30-1.49 x model T's. tests/unit/avl_emulation_test.cpp
+  // builds model T's horseshoes from the public kernels on AVL's 20 x 20
+  // cosine lattice and showed why: with AVL's near-field force (Kutta-
+  // Joukowski with the local velocity at the bound vortices) it reproduces
+  // AVL T within 2.5-5 % of the increment, with AVL's horizontal legs and
+  // with ours along the surface; with eq. 2.25 it gives 1.28-1.38 x. The legs
+  // explain 0.02-0.04 of the excess; the rest is the ground images slowing the
+  // flow at the bound vortices, which eq. 2.25 ignores (QUIRKS.md Q20). The
+  // reference variant now includes that velocity (potential_force_near_field,
+  // docs/variants.md), so the comparison is like for like and is asserted
+  // against model T, as issue 4 asks. What remains: AVL's wake is fixed and
+  // horizontal, ours along the free stream (flat) or relaxed; the relaxed
+  // wake rises off the ground behind the wing, which raises the increment
+  // further (about 0.09-0.11 of AVL's increment here), and AVL's force also
+  // has the wing's own induced velocity (second order in free air), ours the
+  // ground images' only. Model P (ground parallel to the chord) is printed.
   constexpr double kBand = 0.30;
   std::map<std::string, std::map<double, double>> avl;
   for (const auto& r : read_csv(kData + "/avl_3p40_delta70/avl_delta70.csv"))
@@ -244,7 +246,7 @@ TEST(ReferenceAvl, GroundEffectOnThe70DegDeltaAgainstAvl) {
       const double vs_t = (ratio - 1.0) / (avl["T"][h] - 1.0), vs_p = (ratio - 1.0) / (avl["P"][h] - 1.0);
       std::printf("%s h/b %.1f: CLp(h)/CLp(inf) = %.4f; AVL T %.3f (increment ratio %.3f), AVL P %.3f (%.3f)\n",
                   wake.substr(0, wake.find('\n')).c_str(), h, ratio, avl["T"][h], vs_t, avl["P"][h], vs_p);
-      EXPECT_NEAR(vs_p, 1.0, kBand) << h;
+      EXPECT_NEAR(vs_t, 1.0, kBand) << h;
     }
   }
 }

@@ -47,10 +47,27 @@ struct FlapInput {
   double deflection_rad = 0.0;
 };
 
-// FLAPLE then FLAPTE: lowers flapped points by (distance to hinge) *
+// Q17 (Model::dihedral_in_geometry): z += |y| tan(DI) for every point of
+// the lattice (control points, bound-vortex ends, trailing-edge points).
+// The plan positions, strip widths and slopes dz/dx stay: the sheared
+// surface's normal is (-dz/dx, -tan DI, 1), the direction of the normal the
+// influence assembly already uses (influence.hpp), so the dihedral is then
+// consistently in the geometry, the images and the ground-height check.
+void apply_dihedral(Lattice& lat, const PlanformGeometry& g);
+
+// With m.dihedral_in_geometry, first apply_dihedral. Then FLAPLE, FLAPTE:
+// legacy (Q16 false) lowers flapped points by (plan distance to hinge) *
 // cos(DI) * sin(delta) and changes control-point slopes by
-// -/+ tan(delta) cos(hinge sweep). Trailing-edge points move only for
-// nchord >= 5 unless the model says otherwise.
+// -/+ tan(delta) cos(hinge sweep). m.flap_rotation_exact: each flapped point
+// is rotated by delta about the hinge line (lying in the reference surface
+// z = y tan DI with the dihedral in the geometry, z = 0 otherwise), so it
+// keeps its distance to the hinge (it moves toward the hinge by
+// DISTN (1 - cos delta) and down by DISTN sin delta); the control-point
+// slope is that of the rotated surface (for a flat wing without dihedral
+// the same -/+ tan(delta) cos(sweep); with dihedral tan(delta)/cos(DI) for
+// an unswept hinge). Regions are tested on the undeflected plan positions.
+// Trailing-edge points move only for nchord >= 5 unless the model says
+// otherwise.
 void deflect_flaps(Lattice& lat, const PlanformGeometry& g, std::span<const FlapInput> flaps,
                    const Model& m);
 

@@ -72,9 +72,17 @@ struct UnitSolution {
 };
 
 // `wi` has one entry per strip. `unit` is used only for Kp, Kv at sin a = 0
-// with Model::zero_alpha_limits.
+// with Model::zero_alpha_limits. `bound_velocity` (flat index, one per
+// bound vortex): the velocity the ground images induce at each bound-vortex
+// midpoint, given with Model::potential_force_near_field in ground effect
+// (empty: the free stream only, eq. 2.25). Then per bound vortex the normal
+// force is
+//   N = Gamma (V_x l_y - V_y l_x) / l_y,  V = (cos a, 0, sin a) + v,
+// l = right - left, and CL_p = sum WEIGHT N cos a, Kp = sum WEIGHT N /
+// (sin a cos a) (= the legacy forms when v = 0), CM_p with N for Gamma cos a.
 Loads compute_loads(const Lattice& lat, const PlanformGeometry& g, const Eigen::VectorXd& gamma,
                     std::span<const double> wi, double alpha_rad, const MomentReference& ref,
-                    const Model& m, const UnitSolution* unit = nullptr);
+                    const Model& m, const UnitSolution* unit = nullptr,
+                    std::span<const Vec3> bound_velocity = {});
 
 }  // namespace vlmfig

@@ -64,12 +64,29 @@ struct Model {
   // passed, the sum only when the last node passed; true: converged when
   // every node's angle in the same pass is below the tolerance.
   bool wake_convergence_all_nodes = false;
-  // Q16. PERPLE/PERPTE: flapped points only lowered; true: rotated about
-  // the hinge (not yet implemented).
+  // Issue 4 (not a quirk of the listing). Wake-node velocities from singular line vortices: a node
+  // passing near another trailing line gets an unbounded velocity and the
+  // relaxation does not converge; true: vortex-blob desingularisation of
+  // the wake-node velocities (only those; the influence matrix is
+  // unchanged), 1/d^2 -> 1/(d^2 + delta^2), delta = kWakeCoreRadius root
+  // chords (kernels.hpp, docs/variants.md).
+  bool wake_vortex_core = false;
+  // Q16. PERPLE/PERPTE: flapped points only lowered by DISTN sin(delta)
+  // cos(DI); true: rotated about the hinge line (lattice.hpp deflect_flaps),
+  // slopes from the rotated surface.
   bool flap_rotation_exact = false;
-  // Q17. Dihedral only in the normals; true: in the geometry (not yet
-  // implemented).
+  // Q17. Dihedral only in the normals; true: also in the geometry,
+  // z += |y| tan(DI) (lattice.hpp apply_dihedral), hence in the images and
+  // the ground-height check.
   bool dihedral_in_geometry = false;
+  // Q20. WLIFT/PPITCH (eq. 2.25): the potential normal force of a bound
+  // vortex is Gamma cos(a) per unit span, the free stream only; in ground
+  // effect the ground images slow the flow at the wing and that is lost.
+  // true (ground effect only): the body-z Kutta-Joukowski force
+  // Gamma (V x l)_z / l_y with V the free stream plus the velocity the
+  // ground images induce at the bound-vortex midpoint; Kp, CL_p and CM_p
+  // from it (loads.hpp, docs/variants.md). Free air is unchanged.
+  bool potential_force_near_field = false;
 };
 
 Model model_preset(Variant v) noexcept;

@@ -43,6 +43,9 @@ std::pair<CLI::App*, Runner> add_namelist(CLI::App& app, const Context&) {
             } catch (const vlmfig::io::CaseError& e) {
               std::cerr << "vlmfig: " << o->case_file << ": " << e.what() << "\n";
               return 2;
+            } catch (const std::invalid_argument& e) {  // the case is outside what the port can take
+              std::cerr << "vlmfig: " << o->case_file << ": " << e.what() << "\n";
+              return 2;
             } catch (const std::exception& e) {
               std::cerr << "vlmfig: " << e.what() << "\n";
               return 1;

@@ -3,13 +3,42 @@
 
 #include "vlmfig/surface.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
-#include <unistd.h>
+#include <functional>
+#include <numbers>
 #include <sstream>
+#include <unistd.h>
 
 namespace vlmfig {
 
+std::string format_number(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string describe(const ValidationIssue& issue) {
+  std::string out = issue.key;
+  if (!issue.value.empty()) out += (out.empty() ? "" : " = ") + issue.value;
+  return out.empty() ? issue.message : out + ": " + issue.message;
+}
+
 namespace {
+constexpr double kDeg = std::numbers::pi / 180.0;
+// Hinge points may sit this far (root chords) outside the planform: the 1990
+// inputs carry 3-4 digits (DATA.FOR's outboard hinge end (.88, .3203) lies
+// 2e-5 ahead of the 70 deg leading edge), so 1e-3 accepts every point meant
+// to be on an edge and refuses every point visibly off the wing.
+constexpr double kHingeTolerance = 1e-3;
+// Flap deflection limit (degrees). Beyond about 60 deg the small-angle flap
+// model (z lowered by d sin(delta), slope changed by tan(delta)) and an
+// attached-flow vortex lattice say nothing useful; tan(90) is infinite.
+constexpr double kMaxFlapDeg = 60.0;
+
 bool finite(double v) { return std::isfinite(v); }
 
 double physical_memory_bytes() {
@@ -20,51 +49,217 @@ double physical_memory_bytes() {
 std::string idx(const std::string& key, std::size_t i) {
   return key + "[" + std::to_string(i) + "]";
 }
+
+std::string num(double v) { return format_number(v); }
+std::string num(long long v) { return std::to_string(v); }
+// Derived numbers (span, local chord, ...) to 6 significant digits.
+std::string brief(double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << v;
+  return os.str();
+}
+
+std::string list(const std::vector<double>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + num(v[i]);
+  return s + "]";
+}
+std::string point(const std::array<double, 2>& p) { return "[" + num(p[0]) + ", " + num(p[1]) + "]"; }
+
+// x(y) of a piecewise-linear edge: slopes[i] applies between breaks[i-1] and
+// breaks[i] (breaks[-1] = 0); the last slope continues outboard.
+double piecewise(double y, const std::vector<double>& breaks, const std::vector<double>& slopes) {
+  double x = 0.0, y0 = 0.0;
+  for (std::size_t i = 0; i < slopes.size(); ++i) {
+    if (i + 1 == slopes.size() || i >= breaks.size() || y <= breaks[i]) return x + (y - y0) * slopes[i];
+    x += (breaks[i] - y0) * slopes[i];
+    y0 = breaks[i];
+  }
+  return x;
+}
+
+// The planform as a whole (in root chords, edges with their cranks), checked
+// only when every per-key planform rule holds. Span: GEOM's construction
+// (the tip is where the last LE segment reaches x = 1 + CN - CT), the same as
+// make_planform.
+void check_planform_shape(const Case& c,
+                          const std::function<void(std::string, std::string, std::string)>& bad) {
+  const Planform& p = c.planform;
+  const double cr = p.root_chord;
+  std::vector<double> le_slope, te_slope, le_y, te_y;
+  for (double lam : p.leading_edge_sweep_deg) le_slope.push_back(std::tan(lam * kDeg));
+  for (double t : p.trailing_edge_sweep_deg) te_slope.push_back(std::tan(t * kDeg));
+  for (double y : p.leading_edge_crank_y) le_y.push_back(y / cr);
+  for (double y : p.trailing_edge_crank_y) te_y.push_back(y / cr);
+  const double ct = p.tip_chord / cr;
+  const double lam_tip = p.leading_edge_sweep_deg.back();
+  const double tw_tip = p.trailing_edge_sweep_deg.back();
+  auto x_le = [&](double y) { return piecewise(y, le_y, le_slope); };
+  auto x_te = [&](double y) { return 1.0 + piecewise(y, te_y, te_slope); };
+  // Virtual root chord of the tip segment: x_le(y) = y tan(Lambda_last) + (1 - co).
+  double co = 1.0;
+  for (std::size_t i = 0; i + 1 < le_slope.size(); ++i) co -= (le_slope[i] - le_slope[i + 1]) * le_y[i];
+  auto semi_for = [&](double cn) { return (co + cn - ct) / le_slope.back(); };
+
+  // Chord 1 + TE(y) - LE(y) is linear between the breaks (cranks): a crank
+  // where it is already down to the tip chord lies at or beyond the tip
+  // (the edges meet, or cross, inboard of it). Above the tip chord at every
+  // crank, the chord stays positive out to the tip.
+  auto check_breaks = [&](const std::vector<double>& ys, const std::vector<double>& given, const char* key) {
+    for (std::size_t i = 0; i < ys.size(); ++i) {
+      const double chord = x_te(ys[i]) - x_le(ys[i]);
+      if (!(chord > ct)) {
+        bad(idx(key, i), num(given[i]),
+            "must lie inboard of the tip: the leading and trailing edges meet inboard of this station (local "
+            "chord there " + brief(chord * cr) + " <= tip chord " + num(p.tip_chord) + ")");
+        return false;
+      }
+    }
+    return true;
+  };
+  if (!check_breaks(le_y, p.leading_edge_crank_y, "planform.leading_edge_crank_y")) return;
+  if (!check_breaks(te_y, p.trailing_edge_crank_y, "planform.trailing_edge_crank_y")) return;
+
+  double cn = 0.0;
+  if (p.notch_chord) {
+    cn = *p.notch_chord / cr;
+  } else {
+    // CN = TE offset at the tip is a fixed point that exists and is reached
+    // only while the tip TE segment is less swept than the tip LE segment.
+    if (!(std::fabs(tw_tip) < lam_tip)) {
+      bad(idx("planform.trailing_edge_sweep_deg", p.trailing_edge_sweep_deg.size() - 1), num(tw_tip),
+          "must satisfy |trailing-edge sweep| < leading-edge sweep of the tip segment (" + num(lam_tip) +
+              " deg): otherwise the trailing edge never meets the leading edge to close the tip (the notch "
+              "makes the planform self-intersect)");
+      return;
+    }
+    for (int it = 0; it < 400; ++it) {
+      const double next = x_te(semi_for(cn)) - 1.0;
+      if (!finite(next)) break;
+      const bool done = std::fabs(next - cn) <= 1e-15 * (1.0 + std::fabs(cn));
+      cn = next;
+      if (done) break;
+    }
+  }
+  const double semi = semi_for(cn);
+  if (!finite(semi) || !(semi > 0.0)) {
+    bad("planform.tip_chord", num(p.tip_chord),
+        "the leading edge never reaches the tip (semi-span " + brief(semi * cr) +
+            " <= 0): tip chord too large for the sweeps, cranks and notch");
+    return;
+  }
+  bool ok = true;
+  for (std::size_t i = 0; i < le_y.size(); ++i)
+    if (!(le_y[i] < semi)) {
+      bad(idx("planform.leading_edge_crank_y", i), num(p.leading_edge_crank_y[i]),
+          "must lie inboard of the tip (semi-span b/2 = " + brief(semi * cr) + ")");
+      ok = false;
+    }
+  for (std::size_t i = 0; i < te_y.size(); ++i)
+    if (!(te_y[i] < semi)) {
+      bad(idx("planform.trailing_edge_crank_y", i), num(p.trailing_edge_crank_y[i]),
+          "must lie inboard of the tip (semi-span b/2 = " + brief(semi * cr) + ")");
+      ok = false;
+    }
+  if (!ok) return;
+  if (p.notch_chord && std::fabs(x_te(semi) - 1.0 - cn) > 1e-6) {
+    bad("planform.notch_chord", num(*p.notch_chord),
+        "must equal the trailing-edge offset of the tip implied by trailing_edge_sweep_deg (" +
+            brief((x_te(semi) - 1.0) * cr) + ", tolerance 1e-6 root chords); omit it to derive it");
+    return;
+  }
+
+  // Flap hinges: both points on the planform.
+  for (std::size_t f = 0; f < c.flaps.size(); ++f) {
+    const auto& h = c.flaps[f].hinge;
+    bool finite_hinge = true;
+    for (const auto& pt : h) finite_hinge = finite_hinge && finite(pt[0]) && finite(pt[1]);
+    if (!finite_hinge || h[0][1] < 0.0 || !(h[1][1] > h[0][1])) continue;  // reported above
+    for (std::size_t k = 0; k < 2; ++k) {
+      const double x = h[k][0] / cr, y = h[k][1] / cr;
+      const std::string key = "flaps[" + std::to_string(f) + "].hinge[" + std::to_string(k) + "]";
+      if (y < -kHingeTolerance || y > semi + kHingeTolerance) {
+        bad(key, point(h[k]),
+            "must lie on the planform: y must be within [0, b/2 = " + brief(semi * cr) + "] (tolerance " +
+                num(kHingeTolerance) + " root chords)");
+        continue;
+      }
+      const double yy = std::clamp(y, 0.0, semi);
+      const double lo = x_le(yy), hi = x_te(yy);
+      if (x < lo - kHingeTolerance || x > hi + kHingeTolerance)
+        bad(key, point(h[k]),
+            "must lie on the planform: at y = " + num(h[k][1]) + " x must be between the leading edge (" +
+                brief(lo * cr) + ") and the trailing edge (" + brief(hi * cr) + "), tolerance " +
+                num(kHingeTolerance) + " root chords");
+    }
+  }
+}
 }  // namespace
 
 std::vector<ValidationIssue> validate(const Case& c) {
   std::vector<ValidationIssue> out;
-  auto bad = [&](std::string key, std::string msg) { out.push_back({std::move(key), std::move(msg)}); };
+  const std::function<void(std::string, std::string, std::string)> bad = [&](std::string key, std::string value,
+                                                                            std::string msg) {
+    out.push_back({std::move(key), std::move(msg), std::move(value)});
+  };
   const Planform& p = c.planform;
-  for (auto& [key, msg] : surface_issues(c.surface)) bad(key, msg);
+  for (auto& [key, msg] : surface_issues(c.surface)) {
+    std::string value;
+    if (key == "surface.camber_ratio") value = num(c.surface.camber_ratio);
+    if (key == "surface.twist_tip_deg") value = num(c.surface.twist_tip_deg);
+    bad(key, value, msg);
+  }
 
-  if (!(p.root_chord > 0.0) || !finite(p.root_chord)) bad("planform.root_chord", "must be > 0");
+  if (!(p.root_chord > 0.0) || !finite(p.root_chord))
+    bad("planform.root_chord", num(p.root_chord), "must be finite and > 0");
   if (p.leading_edge_sweep_deg.empty() || p.leading_edge_sweep_deg.size() > 10)
-    bad("planform.leading_edge_sweep_deg", "needs 1 to 10 values (up to 9 cranks)");
+    bad("planform.leading_edge_sweep_deg", list(p.leading_edge_sweep_deg), "needs 1 to 10 values (up to 9 cranks)");
   for (std::size_t i = 0; i < p.leading_edge_sweep_deg.size(); ++i) {
     const double s = p.leading_edge_sweep_deg[i];
     if (!finite(s) || !(s > 0.0 && s < 90.0))
-      bad(idx("planform.leading_edge_sweep_deg", i), "must be in (0, 90) degrees");
+      bad(idx("planform.leading_edge_sweep_deg", i), num(s), "must be within (0, 90) degrees (exclusive)");
   }
   if (p.leading_edge_crank_y.size() + 1 != p.leading_edge_sweep_deg.size())
-    bad("planform.leading_edge_crank_y", "needs one station per crank (len(leading_edge_sweep_deg) - 1)");
+    bad("planform.leading_edge_crank_y", list(p.leading_edge_crank_y),
+        "needs one station per crank: len(leading_edge_sweep_deg) - 1 = " +
+            std::to_string(p.leading_edge_sweep_deg.size() - 1) + " values, has " +
+            std::to_string(p.leading_edge_crank_y.size()));
   for (std::size_t i = 0; i < p.leading_edge_crank_y.size(); ++i) {
     const double y = p.leading_edge_crank_y[i];
     if (!finite(y) || !(y > 0.0) || (i > 0 && !(y > p.leading_edge_crank_y[i - 1])))
-      bad(idx("planform.leading_edge_crank_y", i), "must be positive and increasing");
+      bad(idx("planform.leading_edge_crank_y", i), num(y),
+          i > 0 ? "stations must be > 0 and strictly increasing (previous " + num(p.leading_edge_crank_y[i - 1]) + ")"
+                : std::string("stations must be > 0 and strictly increasing"));
   }
   if (p.trailing_edge_sweep_deg.empty() || p.trailing_edge_sweep_deg.size() > 10)
-    bad("planform.trailing_edge_sweep_deg", "needs 1 to 10 values");
+    bad("planform.trailing_edge_sweep_deg", list(p.trailing_edge_sweep_deg), "needs 1 to 10 values");
   for (std::size_t i = 0; i < p.trailing_edge_sweep_deg.size(); ++i) {
     const double s = p.trailing_edge_sweep_deg[i];
     if (!finite(s) || !(s > -90.0 && s < 90.0))
-      bad(idx("planform.trailing_edge_sweep_deg", i), "must be in (-90, 90) degrees");
+      bad(idx("planform.trailing_edge_sweep_deg", i), num(s), "must be within (-90, 90) degrees (exclusive)");
   }
   if (p.trailing_edge_crank_y.size() + 1 != p.trailing_edge_sweep_deg.size())
-    bad("planform.trailing_edge_crank_y", "needs one station per crank (len(trailing_edge_sweep_deg) - 1)");
+    bad("planform.trailing_edge_crank_y", list(p.trailing_edge_crank_y),
+        "needs one station per crank: len(trailing_edge_sweep_deg) - 1 = " +
+            std::to_string(p.trailing_edge_sweep_deg.size() - 1) + " values, has " +
+            std::to_string(p.trailing_edge_crank_y.size()));
   for (std::size_t i = 0; i < p.trailing_edge_crank_y.size(); ++i) {
     const double y = p.trailing_edge_crank_y[i];
     if (!finite(y) || !(y > 0.0) || (i > 0 && !(y > p.trailing_edge_crank_y[i - 1])))
-      bad(idx("planform.trailing_edge_crank_y", i), "must be positive and increasing");
+      bad(idx("planform.trailing_edge_crank_y", i), num(y),
+          i > 0 ? "stations must be > 0 and strictly increasing (previous " + num(p.trailing_edge_crank_y[i - 1]) + ")"
+                : std::string("stations must be > 0 and strictly increasing"));
   }
   if (!finite(p.tip_chord) || p.tip_chord < 0.0 || !(p.tip_chord < p.root_chord))
-    bad("planform.tip_chord", "must be in [0, root_chord)");
-  if (p.notch_chord && !finite(*p.notch_chord)) bad("planform.notch_chord", "must be finite");
+    bad("planform.tip_chord", num(p.tip_chord), "must be within [0, root_chord) = [0, " + num(p.root_chord) + ")");
+  if (p.notch_chord && !finite(*p.notch_chord)) bad("planform.notch_chord", num(*p.notch_chord), "must be finite");
   if (!finite(p.dihedral_deg) || std::fabs(p.dihedral_deg) >= 90.0)
-    bad("planform.dihedral_deg", "must be in (-90, 90) degrees");
+    bad("planform.dihedral_deg", num(p.dihedral_deg), "must be within (-90, 90) degrees (exclusive)");
+  const bool planform_keys_ok = out.empty();
 
-  if (c.lattice.chordwise < 1) bad("lattice.chordwise", "must be >= 1");
-  if (c.lattice.spanwise < 1) bad("lattice.spanwise", "must be >= 1");
+  if (c.lattice.chordwise < 1) bad("lattice.chordwise", num(static_cast<long long>(c.lattice.chordwise)), "must be >= 1");
+  if (c.lattice.spanwise < 1) bad("lattice.spanwise", num(static_cast<long long>(c.lattice.spanwise)), "must be >= 1");
   if (c.lattice.chordwise >= 1 && c.lattice.spanwise >= 1) {
     // Refuse before allocating: the dense influence matrix, its LU factors and
     // the kept wing-on-wing block are three N x N doubles.
@@ -74,21 +269,22 @@ std::vector<ValidationIssue> validate(const Case& c) {
     if (have > 0.0 && need > 0.8 * have) {
       std::ostringstream m;
       m.precision(3);
-      m << "chordwise x spanwise = " << n << " panels needs about " << need / 1073741824.0
-        << " GiB for the influence matrices (3 N^2 doubles); this machine has " << have / 1073741824.0
-        << " GiB: use a coarser lattice";
-      bad("lattice.chordwise", m.str());
+      m << "with spanwise = " << c.lattice.spanwise << ", N = " << n << " panels need about "
+        << need / 1073741824.0 << " GiB for the influence matrices (3 N^2 doubles); the limit is 80% of this "
+        << "machine's " << have / 1073741824.0 << " GiB: use a coarser lattice";
+      bad("lattice.chordwise", num(static_cast<long long>(c.lattice.chordwise)), m.str());
     }
   }
 
-  if (c.wake.nodes < 1) bad("wake.nodes", "must be >= 1");
+  if (c.wake.nodes < 1) bad("wake.nodes", num(static_cast<long long>(c.wake.nodes)), "must be >= 1");
   if (!(c.wake.node_spacing > 0.0) || !finite(c.wake.node_spacing))
-    bad("wake.node_spacing", "must be > 0");
+    bad("wake.node_spacing", num(c.wake.node_spacing), "must be finite and > 0");
   if (!(c.wake.tolerance_deg > 0.0) || !finite(c.wake.tolerance_deg))
-    bad("wake.tolerance_deg", "must be > 0");
-  if (c.wake.max_iterations < 1) bad("wake.max_iterations", "must be >= 1");
+    bad("wake.tolerance_deg", num(c.wake.tolerance_deg), "must be finite and > 0");
+  if (c.wake.max_iterations < 1)
+    bad("wake.max_iterations", num(static_cast<long long>(c.wake.max_iterations)), "must be >= 1");
 
-  if (c.flight.alpha_deg.empty()) bad("flight.alpha_deg", "needs at least one value");
+  if (c.flight.alpha_deg.empty()) bad("flight.alpha_deg", "[]", "needs at least one value");
   for (std::size_t i = 0; i < c.flight.alpha_deg.size(); ++i) {
     const double a = c.flight.alpha_deg[i];
     // The suction analogy divides by sin(alpha) (Kp, Kv) and the ground
@@ -98,44 +294,55 @@ std::vector<ValidationIssue> validate(const Case& c) {
     const bool zero_ok = c.model.zero_alpha_limits;
     const bool ground_zero_ok = zero_ok && c.model.exact_ground_image;
     if (!finite(a) || !(std::fabs(a) < 90.0))
-      bad(idx("flight.alpha_deg", i), "must be finite with |alpha| < 90 degrees");
+      bad(idx("flight.alpha_deg", i), num(a), "must be finite with |alpha| < 90 degrees");
     else if (a == 0.0 && !zero_ok)
-      bad(idx("flight.alpha_deg", i),
+      bad(idx("flight.alpha_deg", i), num(a),
           "must be nonzero in the legacy variant (the 1990 Kp, Kv divide by sin alpha; the reference variant takes 0)");
     else if (!c.flight.height_over_span.empty() && !(a > 0.0) && !(a == 0.0 && ground_zero_ok))
-      bad(idx("flight.alpha_deg", i), ground_zero_ok ? "must be >= 0 in ground effect (the apex must stay above the ground)"
-                                                     : "must be > 0 in ground effect (the ground image divides h by sin alpha)");
+      bad(idx("flight.alpha_deg", i), num(a),
+          ground_zero_ok ? "must be >= 0 in ground effect (the apex must stay above the ground)"
+                         : "must be > 0 in ground effect (the ground image divides h by sin alpha)");
   }
   for (std::size_t i = 0; i < c.flight.height_over_span.size(); ++i) {
     const double h = c.flight.height_over_span[i];
-    if (!finite(h) || !(h > 0.0)) bad(idx("flight.height_over_span", i), "must be > 0");
+    if (!finite(h) || !(h > 0.0)) bad(idx("flight.height_over_span", i), num(h), "must be finite and > 0");
   }
-  if (!finite(c.reference.moment_x)) bad("reference.moment_x", "must be finite");
-  if (c.reference.chord && !(*c.reference.chord > 0.0)) bad("reference.chord", "must be > 0");
+  if (!finite(c.reference.moment_x)) bad("reference.moment_x", num(c.reference.moment_x), "must be finite");
+  if (c.reference.chord && !(*c.reference.chord > 0.0 && finite(*c.reference.chord)))
+    bad("reference.chord", num(*c.reference.chord), "must be finite and > 0");
 
-  if (!(c.derivatives.alpha_step_deg > 0.0)) bad("derivatives.alpha_step_deg", "must be > 0");
-  if (!(c.derivatives.flap_step_deg > 0.0)) bad("derivatives.flap_step_deg", "must be > 0");
-  if (c.derivatives.flaps && c.flaps.empty()) bad("derivatives.flaps", "requested but the case has no [[flaps]]");
+  if (!(c.derivatives.alpha_step_deg > 0.0 && c.derivatives.alpha_step_deg < 90.0))
+    bad("derivatives.alpha_step_deg", num(c.derivatives.alpha_step_deg), "must be within (0, 90) degrees");
+  if (!(c.derivatives.flap_step_deg > 0.0 && c.derivatives.flap_step_deg < 90.0))
+    bad("derivatives.flap_step_deg", num(c.derivatives.flap_step_deg), "must be within (0, 90) degrees");
+  if (c.derivatives.flaps && c.flaps.empty())
+    bad("derivatives.flaps", "true", "requested but the case has no [[flaps]]");
 
   for (std::size_t f = 0; f < c.flaps.size(); ++f) {
     const Flap& fl = c.flaps[f];
     const std::string key = "flaps[" + std::to_string(f) + "]";
     const auto& h = fl.hinge;
+    const std::string hv = "[" + point(h[0]) + ", " + point(h[1]) + "]";
+    bool finite_hinge = true;
     for (const auto& pt : h)
-      for (double v : pt)
-        if (!finite(v)) bad(key + ".hinge", "coordinates must be finite");
-    if (h[0][1] < 0.0 || !(h[1][1] > h[0][1]))
-      bad(key + ".hinge", "needs inboard point first with 0 <= y1 < y2");
-    if (fl.edge == FlapEdge::leading && !(h[1][0] > h[0][0]))
-      bad(key + ".hinge", "leading-edge hinge must be swept back (x2 > x1): the listing divides by tan of its sweep");
-    if (fl.deflection_deg.empty()) bad(key + ".deflection_deg", "needs at least one value");
-    for (double d : fl.deflection_deg)
-      if (!finite(d) || std::fabs(d) >= 90.0) bad(key + ".deflection_deg", "must be in (-90, 90) degrees");
+      for (double v : pt) finite_hinge = finite_hinge && finite(v);
+    if (!finite_hinge) bad(key + ".hinge", hv, "coordinates must be finite");
+    else if (h[0][1] < 0.0 || !(h[1][1] > h[0][1]))
+      bad(key + ".hinge", hv, "needs the inboard point first with 0 <= y1 < y2");
+    else if (fl.edge == FlapEdge::leading && !(h[1][0] > h[0][0]))
+      bad(key + ".hinge", hv, "leading-edge hinge must be swept back (x2 > x1): the listing divides by tan of its sweep");
+    if (fl.deflection_deg.empty()) bad(key + ".deflection_deg", "[]", "needs at least one value");
+    for (std::size_t i = 0; i < fl.deflection_deg.size(); ++i) {
+      const double d = fl.deflection_deg[i];
+      if (!finite(d) || std::fabs(d) > kMaxFlapDeg)
+        bad(idx(key + ".deflection_deg", i), num(d), "must be within [-60, 60] degrees");
+    }
   }
+  if (planform_keys_ok) check_planform_shape(c, bad);
 
   for (const auto& s : model_switches())
     if (c.model.*(s.member) && !s.implemented_when_true)
-      bad("model." + std::string(s.key), "true is not yet implemented");
+      bad("model." + std::string(s.key), "true", "is not yet implemented (only false is accepted)");
   return out;
 }
 

@@ -97,11 +97,24 @@ struct OperatingPoint {
 };
 
 struct ValidationIssue {
-  std::string key;  // dotted TOML key, e.g. "lattice.chordwise"
-  std::string message;
+  std::string key;      // dotted TOML key, e.g. "lattice.chordwise"
+  std::string message;  // the rule broken (and by how much)
+  std::string value;    // the offending value as a TOML literal ("75", "nan", "[0.9, 0.4]"); may be empty
 };
 
-// All problems of a case, each naming its key. Empty = valid.
+// "key = value: message" (or "key: message" without a value), the form every
+// bad-input error takes: "flaps[0].deflection_deg[1] = 75: must be within
+// [-60, 60] degrees".
+std::string describe(const ValidationIssue& issue);
+
+// Shortest text that reads back as v ("0.1", "75", "nan", "inf", "-inf").
+std::string format_number(double v);
+
+// All problems of a case, each naming its key, its value and the rule.
+// Empty = valid. Besides the per-key rules it checks the planform as a whole
+// (cranks inside the span, trailing edge not crossing the leading edge, tip
+// constructible), that every flap hinge point lies on the planform, and that
+// the dense lattice fits in memory.
 std::vector<ValidationIssue> validate(const Case& c);
 
 // Cartesian product of the sweeps: flap deflections (outermost, first flap

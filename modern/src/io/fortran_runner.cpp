@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "vlmfig/io/namelist.hpp"
+#include "vlmfig/io/toml_reader.hpp"
 
 namespace vlmfig::io {
 
@@ -56,7 +57,29 @@ std::string shell_quote(const std::string& s) {
 }
 }  // namespace
 
+void check_fortran_case(const Case& c) {
+  for (const auto& issues : {validate(c), fortran_port_issues(c)})
+    if (!issues.empty()) throw CaseError(issues.front());
+  // The ground clearance (every lattice point of the flapped wing above the
+  // ground at each alpha) is the modern solver's check: its InputError names
+  // the height, the alpha and the minimum h/b. One flat-wake solve per point
+  // in ground effect (at most 10 x 9 panels here), discarded.
+  Case flat = c;
+  flat.wake.model = WakeModel::flat;
+  for (const OperatingPoint& op : operating_points(c)) {
+    if (!op.height_over_span) continue;
+    try {
+      (void)solve_point(flat, op);
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception&) {
+      // Anything else is for the port to meet (and report) itself.
+    }
+  }
+}
+
 Result run_fortran(const Case& c, const std::filesystem::path& exe) {
+  check_fortran_case(c);
   if (!std::filesystem::exists(exe))
     throw std::runtime_error("--solver fortran: " + exe.string() +
                              " not found (build the legacy_fortran targets; it must sit next to vlmfig)");
@@ -76,8 +99,14 @@ Result run_fortran(const Case& c, const std::filesystem::path& exe) {
       const auto err = tmp / "stderr.txt";
       std::filesystem::remove(res);
       {
+        std::string text;
+        try {
+          text = write_namelist(c, op);
+        } catch (const std::invalid_argument& e) {
+          throw CaseError("", e.what());  // a case the 1990 program cannot take: bad input (exit 2)
+        }
         std::ofstream out(nml);
-        out << write_namelist(c, op);
+        out << text;
       }
       const std::string cmd = "cd " + shell_quote(tmp.string()) + " && " + shell_quote(exe.string()) + " " +
                               shell_quote(nml.string()) + " " + shell_quote(res.string()) + " >/dev/null 2>" +

@@ -32,24 +32,47 @@ std::string f(double v) {
 constexpr double kDeg = 180.0 / std::numbers::pi;
 }  // namespace
 
-std::string write_namelist(const Case& c, const OperatingPoint& op) {
-  const auto issues = validate(c);
-  if (!issues.empty()) throw std::invalid_argument(issues.front().key + ": " + issues.front().message);
-  if (c.model.variant != Variant::legacy) throw std::invalid_argument("model.variant: the Fortran port is legacy only");
-  for (const auto& s : model_switches())
-    if (c.model.*(s.member))
-      throw std::invalid_argument("model." + std::string(s.key) + ": the Fortran port has only the legacy behaviour");
+std::vector<ValidationIssue> fortran_port_issues(const Case& c) {
+  std::vector<ValidationIssue> out;
+  auto bad = [&](std::string key, std::string value, std::string msg) {
+    out.push_back({std::move(key), std::move(msg), std::move(value)});
+  };
+  if (c.model.variant != Variant::legacy)
+    bad("model.variant", "\"reference\"",
+        "the Fortran port is the 1990 program: legacy variant only (run with --variant legacy or set [model] "
+        "variant = \"legacy\")");
+  else
+    for (const auto& s : model_switches())
+      if (c.model.*(s.member))
+        bad("model." + std::string(s.key), "true", "the Fortran port has only the legacy behaviour (false)");
   if (!c.surface.empty())
-    throw std::invalid_argument(
-        "surface: the Fortran port takes camber and twist only through ZWINGIN/SLOPE, which the listing switches "
-        "off; cambered or twisted cases run in the modern solver only");
+    bad("surface", "",
+        "the Fortran port takes camber and twist only through ZWINGIN/SLOPE, which the listing switches off; "
+        "cambered or twisted cases run in the modern solver only");
   if (c.lattice.spacing != Spacing::uniform)
-    throw std::invalid_argument("lattice.spacing: the Fortran port has uniform spacing only");
-  if (c.lattice.chordwise > 10) throw std::invalid_argument("lattice.chordwise: the Fortran port allows at most 10");
-  if (c.lattice.spanwise > 9) throw std::invalid_argument("lattice.spanwise: the Fortran port allows at most 9");
-  if (c.wake.nodes > 19) throw std::invalid_argument("wake.nodes: the Fortran port allows at most 19");
+    bad("lattice.spacing", "\"cosine\"", "the Fortran port has uniform spacing only");
+  auto limit = [&](const std::string& key, int v, int hi, const std::string& why) {
+    if (v > hi)
+      bad(key, std::to_string(v),
+          "must be <= " + std::to_string(hi) + " for the Fortran port (the 1990 array limit: " + why + ")");
+  };
+  limit("lattice.chordwise", c.lattice.chordwise, 10, "NCHORD <= 10, XCP(10,10) in BLOK.FOR");
+  limit("lattice.spanwise", c.lattice.spanwise, 9, "NSPAN <= 9, COSUMX(20,10) holds NSPAN+1 lines");
+  limit("wake.nodes", c.wake.nodes, 19, "NWAKE <= 19, XWVLLF(20,10) holds NWAKE+1 nodes");
   if (c.wake.tolerance_deg != 0.01)
-    throw std::invalid_argument("wake.tolerance_deg: the Fortran port hard-codes 0.01 deg");
+    bad("wake.tolerance_deg", format_number(c.wake.tolerance_deg), "the Fortran port hard-codes 0.01 deg (COD)");
+  int le = 0, te = 0;
+  for (const auto& fl : c.flaps) (fl.edge == FlapEdge::leading ? le : te) += 1;
+  if (le > 9)
+    bad("flaps", std::to_string(le) + " leading-edge flaps",
+        "the Fortran port allows at most 9 (FLINX(10): FLAPLE reads flap JA+1)");
+  if (te > 10) bad("flaps", std::to_string(te) + " trailing-edge flaps", "the Fortran port allows at most 10 (TFINX(10))");
+  return out;
+}
+
+std::string write_namelist(const Case& c, const OperatingPoint& op) {
+  for (const auto& issues : {validate(c), fortran_port_issues(c)})
+    if (!issues.empty()) throw std::invalid_argument(describe(issues.front()));
   if (op.flap_deflections_deg.size() != c.flaps.size())
     throw std::invalid_argument("operating point: one deflection per flap expected");
 
@@ -93,8 +116,6 @@ std::string write_namelist(const Case& c, const OperatingPoint& op) {
     (c.flaps[i].edge == FlapEdge::leading ? le_idx : te_idx).push_back(i);
   std::stable_sort(le_idx.begin(), le_idx.end(),
                    [&](std::size_t a, std::size_t b) { return c.flaps[a].hinge[0][1] < c.flaps[b].hinge[0][1]; });
-  if (le_idx.size() > 9) throw std::invalid_argument("flaps: the Fortran port allows at most 9 leading-edge flaps");
-  if (te_idx.size() > 10) throw std::invalid_argument("flaps: the Fortran port allows at most 10 trailing-edge flaps");
   o << " NLEFL=" << le_idx.size() << ",\n";
   if (!le_idx.empty()) {
     std::size_t numedgl = 1;

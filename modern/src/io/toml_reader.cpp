@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <toml++/toml.h>
 #include <vector>
@@ -56,28 +57,69 @@ void check_keys(const toml::table& t, const std::string& prefix, const std::vect
   }
 }
 
+// A node as a short TOML literal: numbers in their shortest form, strings
+// quoted, arrays bracketed; tables and dates as empty (the type says it).
+std::string literal(const toml::node& n) {
+  if (auto v = n.value_exact<double>()) return format_number(*v);
+  if (auto v = n.value_exact<int64_t>()) return std::to_string(*v);
+  if (auto v = n.value_exact<bool>()) return *v ? "true" : "false";
+  if (auto v = n.value_exact<std::string>()) return "'" + *v + "'";
+  if (const toml::array* a = n.as_array()) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < a->size() && s.size() < 48; ++i) s += (i ? ", " : "") + literal(*a->get(i));
+    return s + "]";
+  }
+  return "";
+}
+
+// What a node holds, for "wrong type" messages: the value as written when it
+// is short, and its TOML type.
+std::string found(const toml::node& n) {
+  const char* type = "a value";
+  switch (n.type()) {
+    case toml::node_type::string: type = "a string"; break;
+    case toml::node_type::integer: type = "an integer"; break;
+    case toml::node_type::floating_point: type = "a float"; break;
+    case toml::node_type::boolean: type = "a boolean"; break;
+    case toml::node_type::date: type = "a date"; break;
+    case toml::node_type::time: type = "a time"; break;
+    case toml::node_type::date_time: type = "a date-time"; break;
+    case toml::node_type::array: type = "an array"; break;
+    case toml::node_type::table: type = "a table"; break;
+    default: break;
+  }
+  std::string text = literal(n);
+  if (text.size() > 40) text = text.substr(0, 37) + "...";
+  return text.empty() ? std::string(type) : text + " (" + type + ")";
+}
+
+[[noreturn]] void wrong_type(const toml::node& n, const std::string& key, const std::string& expected) {
+  throw CaseError(key, "must be " + expected + ", found " + found(n));
+}
+
 double get_number(const toml::node& n, const std::string& key) {
   if (auto d = n.value_exact<double>()) return *d;
   if (auto i = n.value_exact<int64_t>()) return static_cast<double>(*i);
-  throw CaseError(key, "must be a number");
+  wrong_type(n, key, "a number");
 }
 
 int get_int(const toml::node& n, const std::string& key) {
   if (auto i = n.value_exact<int64_t>()) {
-    if (*i < -1000000000 || *i > 1000000000) throw CaseError(key, "integer out of range");
+    if (*i < -1000000000 || *i > 1000000000)
+      throw CaseError(ValidationIssue{key, "must be an integer within [-1e9, 1e9]", std::to_string(*i)});
     return static_cast<int>(*i);
   }
-  throw CaseError(key, "must be an integer");
+  wrong_type(n, key, "an integer");
 }
 
 bool get_bool(const toml::node& n, const std::string& key) {
   if (auto b = n.value_exact<bool>()) return *b;
-  throw CaseError(key, "must be true or false");
+  wrong_type(n, key, "true or false");
 }
 
 std::string get_string(const toml::node& n, const std::string& key) {
   if (auto s = n.value_exact<std::string>()) return *s;
-  throw CaseError(key, "must be a string");
+  wrong_type(n, key, "a string");
 }
 
 // Number or array of numbers.
@@ -94,7 +136,7 @@ std::vector<double> get_numbers(const toml::node& n, const std::string& key) {
 
 const toml::table& get_table(const toml::node& n, const std::string& key) {
   if (const toml::table* t = n.as_table()) return *t;
-  throw CaseError(key, "must be a table");
+  wrong_type(n, key, "a table ([" + key + "])");
 }
 
 void read_planform(const toml::table& t, Planform& p) {
@@ -126,7 +168,7 @@ void read_lattice(const toml::table& t, LatticeOptions& l) {
       const std::string sp = get_string(v, key);
       if (sp == "uniform") l.spacing = Spacing::uniform;
       else if (sp == "cosine") l.spacing = Spacing::cosine;
-      else throw CaseError(key, "must be \"uniform\" or \"cosine\", got \"" + sp + "\"");
+      else throw CaseError(ValidationIssue{key, "must be \"uniform\" or \"cosine\"", "\"" + sp + "\""});
     }
   }
 }
@@ -140,7 +182,7 @@ void read_wake(const toml::table& t, WakeOptions& w) {
       const std::string m = get_string(v, key);
       if (m == "flat") w.model = WakeModel::flat;
       else if (m == "relaxed") w.model = WakeModel::relaxed;
-      else throw CaseError(key, "must be \"flat\" or \"relaxed\", got \"" + m + "\"");
+      else throw CaseError(ValidationIssue{key, "must be \"flat\" or \"relaxed\"", "\"" + m + "\""});
     } else if (k == "nodes") w.nodes = get_int(v, key);
     else if (k == "node_spacing") w.node_spacing = get_number(v, key);
     else if (k == "tolerance_deg") w.tolerance_deg = get_number(v, key);
@@ -191,7 +233,7 @@ void read_surface(const toml::table& t, SurfaceShape& sh) {
     else if (k == "table_eta") sh.table_eta = get_numbers(v, key);
     else if (k == "table_z") {
       const toml::array* rows = v.as_array();
-      if (!rows) throw CaseError(key, "must be an array of rows, one per table_eta value");
+      if (!rows) wrong_type(v, key, "an array of rows, one per table_eta value");
       for (std::size_t j = 0; j < rows->size(); ++j)
         sh.table_z.push_back(get_numbers(*rows->get(j), key + "[" + std::to_string(j) + "]"));
     }
@@ -207,7 +249,7 @@ void read_model(const toml::table& t, Model& m) {
     const std::string var = get_string(*v, "model.variant");
     if (var == "legacy") m = model_preset(Variant::legacy);
     else if (var == "reference") m = model_preset(Variant::reference);
-    else throw CaseError("model.variant", "must be \"legacy\" or \"reference\", got \"" + var + "\"");
+    else throw CaseError(ValidationIssue{"model.variant", "must be \"legacy\" or \"reference\"", "\"" + var + "\""});
   }
   for (const auto& sw : model_switches())
     if (const toml::node* v = t.get(sw.key)) m.*(sw.member) = get_bool(*v, join(s, sw.key));
@@ -223,20 +265,21 @@ Flap read_flap(const toml::table& t, const std::string& s) {
       const std::string e = get_string(v, key);
       if (e == "trailing") f.edge = FlapEdge::trailing;
       else if (e == "leading") f.edge = FlapEdge::leading;
-      else throw CaseError(key, "must be \"trailing\" or \"leading\", got \"" + e + "\"");
+      else throw CaseError(ValidationIssue{key, "must be \"trailing\" or \"leading\"", "\"" + e + "\""});
     } else if (k == "hinge") {
       const toml::array* a = v.as_array();
-      if (!a || a->size() != 2) throw CaseError(key, "must be [[x1, y1], [x2, y2]]");
+      if (!a || a->size() != 2) wrong_type(v, key, "[[x1, y1], [x2, y2]]");
       for (std::size_t i = 0; i < 2; ++i) {
         const toml::array* pt = a->get(i)->as_array();
-        if (!pt || pt->size() != 2) throw CaseError(key, "must be [[x1, y1], [x2, y2]]");
+        if (!pt || pt->size() != 2) wrong_type(v, key, "[[x1, y1], [x2, y2]]");
         for (std::size_t j = 0; j < 2; ++j)
           f.hinge[i][j] = get_number(*pt->get(j), key + "[" + std::to_string(i) + "][" + std::to_string(j) + "]");
       }
       have_hinge = true;
     } else if (k == "deflection_deg") f.deflection_deg = get_numbers(v, key);
   }
-  if (!have_hinge) throw CaseError(join(s, "hinge"), "is required");
+  if (!have_hinge)
+    throw CaseError(join(s, "hinge"), "is required (missing): every [[flaps]] needs its hinge line [[x1, y1], [x2, y2]]");
   return f;
 }
 
@@ -337,6 +380,57 @@ std::string ascii_for_tomlpp(std::string_view in) {
   return out;
 }
 
+// toml++ reports a key or table given twice as "cannot redefine existing
+// <type> '<name>'" with the position of the second one. Rethrown naming the
+// dotted key (the table from the last header above that line), the value
+// given the second time and the rule.
+void duplicate_key_check(std::string_view text, const toml::parse_error& e) {
+  const std::string_view d = e.description();
+  if (d.find("cannot redefine existing") == std::string_view::npos) return;
+  const auto q1 = d.find('\''), q2 = d.rfind('\'');
+  if (q1 == std::string_view::npos || q2 <= q1) return;
+  const std::string name(d.substr(q1 + 1, q2 - q1 - 1));
+  const auto line_no = static_cast<std::size_t>(e.source().begin.line);
+  auto trim = [](std::string_view v) {
+    while (!v.empty() && (v.front() == ' ' || v.front() == '\t')) v.remove_prefix(1);
+    while (!v.empty() && (v.back() == ' ' || v.back() == '\t' || v.back() == '\r')) v.remove_suffix(1);
+    return v;
+  };
+  std::string table, value;
+  std::map<std::string, int> array_count;
+  bool header_line = false;
+  std::size_t pos = 0;
+  for (std::size_t ln = 1; pos <= text.size() && ln <= line_no; ++ln) {
+    const std::size_t end = std::min(text.find('\n', pos), text.size());
+    const std::string_view l = trim(text.substr(pos, end - pos));
+    pos = end + 1;
+    if (l.size() > 2 && l[0] == '[') {
+      const bool arr = l[1] == '[';
+      const auto close = l.find(']');
+      if (close == std::string_view::npos) continue;
+      const std::string t(trim(l.substr(arr ? 2 : 1, close - (arr ? 2 : 1))));
+      if (ln == line_no) {
+        header_line = true;
+        break;
+      }
+      table = arr ? t + "[" + std::to_string(array_count[t]++) + "]" : t;
+    } else if (ln == line_no) {
+      const auto eq = l.find('=');
+      if (eq != std::string_view::npos) {
+        std::string_view v = trim(l.substr(eq + 1));
+        if (const auto hash = v.find(" #"); hash != std::string_view::npos) v = trim(v.substr(0, hash));
+        value = std::string(v.substr(0, 40));
+      }
+    }
+  }
+  const std::string key = header_line || table.empty() ? name : table + "." + name;
+  throw CaseError(ValidationIssue{key,
+                                  "duplicate " + std::string(header_line ? "table" : "key") + " at line " +
+                                      std::to_string(line_no) + ": TOML allows each key and table to be defined "
+                                      "once; remove one of the two",
+                                  value});
+}
+
 }  // namespace
 
 Case parse_case(std::string_view text, std::string_view source_name) {
@@ -345,6 +439,7 @@ Case parse_case(std::string_view text, std::string_view source_name) {
     const std::string ascii = ascii_for_tomlpp(text);
     root = toml::parse(ascii, source_name);
   } catch (const toml::parse_error& e) {
+    duplicate_key_check(text, e);
     std::ostringstream os;
     os << "TOML syntax error at line " << e.source().begin.line << ", column " << e.source().begin.column << ": "
        << e.description();
@@ -367,15 +462,19 @@ Case parse_case(std::string_view text, std::string_view source_name) {
   if (const toml::node* n = root.get("surface")) read_surface(get_table(*n, "surface"), c.surface);
   if (const toml::node* n = root.get("flaps")) {
     const toml::array* a = n->as_array();
-    if (!a) throw CaseError("flaps", "must be an array of tables ([[flaps]])");
+    if (!a) wrong_type(*n, "flaps", "an array of tables ([[flaps]])");
     for (std::size_t i = 0; i < a->size(); ++i) {
       const std::string key = "flaps[" + std::to_string(i) + "]";
       c.flaps.push_back(read_flap(get_table(*a->get(i), key), key));
     }
   }
-  const auto issues = validate(c);
-  if (!issues.empty()) throw CaseError(issues.front().key, issues.front().message);
+  check_case(c);
   return c;
+}
+
+void check_case(const Case& c) {
+  const auto issues = validate(c);
+  if (!issues.empty()) throw CaseError(issues.front());
 }
 
 Case read_case_file(const std::filesystem::path& path) {

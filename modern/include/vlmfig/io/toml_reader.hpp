@@ -15,6 +15,8 @@ class CaseError : public std::runtime_error {
  public:
   CaseError(std::string key, const std::string& message)
       : std::runtime_error(key.empty() ? message : key + ": " + message), key_(std::move(key)) {}
+  // "key = value: rule" (describe()).
+  explicit CaseError(const ValidationIssue& issue) : std::runtime_error(describe(issue)), key_(issue.key) {}
   const std::string& key() const noexcept { return key_; }
 
  private:
@@ -24,5 +26,10 @@ class CaseError : public std::runtime_error {
 // Parses and validates (validate()); throws CaseError on the first problem.
 Case parse_case(std::string_view toml_text, std::string_view source_name = "<string>");
 Case read_case_file(const std::filesystem::path& path);
+
+// validate() again, throwing CaseError ("key = value: rule") on the first
+// issue: for callers that change a case after reading it (e.g. the CLI's
+// --variant, which can make alpha = 0 invalid).
+void check_case(const Case& c);
 
 }  // namespace vlmfig::io

@@ -36,6 +36,25 @@ enable_testing()
 
 add_subdirectory(legacy_fortran)
 add_subdirectory(modern)
+# `vlmfig --version`: the project VERSION and the git revision at configure
+# time (re-run cmake to refresh it), "unknown" outside a git checkout. Only
+# the CLI sees the generated header, so a new revision rebuilds main.cpp and
+# cmd_run.cpp alone.
+find_package(Git QUIET)
+set(VLMFIG_GIT_REVISION unknown)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty
+                  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                  OUTPUT_VARIABLE _vlmfig_rev OUTPUT_STRIP_TRAILING_WHITESPACE
+                  RESULT_VARIABLE _vlmfig_rev_rc ERROR_QUIET)
+  if(_vlmfig_rev_rc EQUAL 0 AND NOT _vlmfig_rev STREQUAL "")
+    set(VLMFIG_GIT_REVISION ${_vlmfig_rev})
+  endif()
+endif()
+file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/generated/vlmfig_version.hpp
+     CONTENT "#pragma once\n#define VLMFIG_VERSION \"@PROJECT_VERSION@\"\n#define VLMFIG_GIT_REVISION \"@VLMFIG_GIT_REVISION@\"\n"
+     @ONLY)
+target_include_directories(vlmfig_cli PRIVATE ${CMAKE_BINARY_DIR}/generated)
 if(VLMFIG_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -5,23 +5,32 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <iterator>
 
 #include "test_util.hpp"
 
 namespace {
 struct CliRun {
   int status;
-  std::string out;
+  std::string out;  // stdout
+  std::string err;  // stderr (warnings such as an unconverged wake go here, apart from the data)
 };
 
 CliRun run_cli(const std::string& args) {
-  const std::string cmd = std::string(VLMFIG_CLI) + " " + args + " 2>&1";
+  const auto err_file =
+      std::filesystem::temp_directory_path() / ("vlmfig_cli_test_stderr_" + std::to_string(::getpid()));
+  const std::string cmd = std::string(VLMFIG_CLI) + " " + args + " 2>" + err_file.string();
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf{};
   while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
   const int st = p ? pclose(p) : -1;
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+  std::ifstream in(err_file);
+  const std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::filesystem::remove(err_file);
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out, err};
 }
 
 std::string example(const char* name) { return std::string(VLMFIG_EXAMPLES_DIR) + "/" + name; }
@@ -66,8 +75,8 @@ TEST(Cli, UnknownKeyExitsWithItsName) {
   const auto p = temp_file("unknown.toml", "[wake]\nnode = 5\n");
   const CliRun r = run_cli("run " + p.string());
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.out.find("wake.node"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("did you mean 'wake.nodes'"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("wake.node"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("did you mean 'wake.nodes'"), std::string::npos) << r.err;
 }
 
 TEST(Cli, VariantOptionOverridesTheCaseFile) {
@@ -84,7 +93,7 @@ TEST(Cli, UnwritableOutputIsRefusedBeforeComputing) {
   const std::string bad = "/nonexistent-dir-vlmfig/out.json";
   const CliRun r = run_cli("run " + example("listed_1990.toml") + " -o " + bad);
   EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_NE(r.out.find("cannot write the output file " + bad), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("cannot write the output file " + bad), std::string::npos) << r.err;
 }
 
 TEST(Cli, OutputFileIsWrittenWholeAndNoTemporaryIsLeft) {

@@ -3,17 +3,69 @@
 
 #include <cmath>
 #include <cstdio>
-#include <stdexcept>
 #include <sstream>
+#include <stdexcept>
+
+#include "vlmfig/solver.hpp"
 
 namespace vlmfig::io {
 
-nlohmann::json to_json(const Result& r) {
+nlohmann::json point_to_json(const PointResult& p) {
+  using nlohmann::json;
+  json o;
+  o["index"] = p.index;
+  o["alpha_deg"] = p.point.alpha_deg;
+  o["height_over_span"] = p.point.height_over_span ? json(*p.point.height_over_span) : json(nullptr);
+  o["flap_deflections_deg"] = p.point.flap_deflections_deg;
+  o["CL_potential"] = p.loads.CL_potential;
+  o["CL_vortex"] = p.loads.CL_vortex;
+  o["CL"] = p.loads.CL;
+  o["CM_potential"] = p.loads.CM_potential;
+  o["CM_vortex"] = p.loads.CM_vortex;
+  o["CM"] = p.loads.CM;
+  o["Kp"] = p.loads.Kp;
+  o["Kv"] = p.loads.Kv;
+  // 0 = not estimated (the Fortran solver reports none).
+  o["rcond"] = p.rcond > 0.0 || !std::isfinite(p.rcond) ? json(p.rcond) : json(nullptr);
+  json strips = json::array();
+  for (const StripLoad& st : p.loads.strips)
+    strips.push_back({{"y", st.y},
+                      {"width", st.width},
+                      {"circulation", st.circulation},
+                      {"downwash", st.downwash},
+                      {"Kp", st.kp},
+                      {"CL_vortex", st.cl_vortex}});
+  o["strips"] = strips;
+  o["wake"] = {{"model", std::string(to_string(p.wake.model))},
+               {"iterations", p.wake.iterations},
+               {"converged", p.wake.converged},
+               {"residual_deg", p.wake.residual_deg}};
+  if (p.derivatives) {
+    json d = json::object();
+    if (p.derivatives->dCL_dalpha_per_deg) d["dCL_dalpha_per_deg"] = *p.derivatives->dCL_dalpha_per_deg;
+    if (p.derivatives->dCM_dalpha_per_deg) d["dCM_dalpha_per_deg"] = *p.derivatives->dCM_dalpha_per_deg;
+    if (!p.derivatives->dCL_ddelta_per_deg.empty()) {
+      d["dCL_ddelta_per_deg"] = p.derivatives->dCL_ddelta_per_deg;
+      d["dCM_ddelta_per_deg"] = p.derivatives->dCM_ddelta_per_deg;
+    }
+    o["derivatives"] = d;
+  }
+  return o;
+}
+
+nlohmann::json to_json(const Result& r) { return to_json(r, ResultMeta{}); }
+
+nlohmann::json to_json(const Result& r, const ResultMeta& meta) {
   using nlohmann::json;
   json j;
   j["schema"] = kResultSchema;
   j["variant"] = std::string(to_string(r.variant));
   j["solver"] = r.solver;
+  if (!meta.case_fingerprint.empty()) j["case_fingerprint"] = meta.case_fingerprint;
+  if (meta.shard)
+    j["shard"] = {{"index", meta.shard->index},
+                  {"count", meta.shard->count},
+                  {"total_points", meta.shard->total_points}};
   j["geometry"] = {{"span", r.geometry.span},
                    {"area", r.geometry.area},
                    {"aspect_ratio", r.geometry.aspect_ratio},
@@ -22,64 +74,29 @@ nlohmann::json to_json(const Result& r) {
                     {"chord", r.reference_chord},
                     {"moment_x", r.moment_x},
                     {"axes", "body: x aft from apex along root chord, y starboard, z up; CM positive nose-up"}};
+  j["rcond_thresholds"] = {{"warn_below", kRcondWarnBelow}, {"error_below", DenseSolver::kMinRcond}};
   json pts = json::array();
-  for (const PointResult& p : r.points) {
-    json o;
-    o["alpha_deg"] = p.point.alpha_deg;
-    o["height_over_span"] = p.point.height_over_span ? json(*p.point.height_over_span) : json(nullptr);
-    o["flap_deflections_deg"] = p.point.flap_deflections_deg;
-    o["CL_potential"] = p.loads.CL_potential;
-    o["CL_vortex"] = p.loads.CL_vortex;
-    o["CL"] = p.loads.CL;
-    o["CM_potential"] = p.loads.CM_potential;
-    o["CM_vortex"] = p.loads.CM_vortex;
-    o["CM"] = p.loads.CM;
-    o["Kp"] = p.loads.Kp;
-    o["Kv"] = p.loads.Kv;
-    json strips = json::array();
-    for (const StripLoad& st : p.loads.strips)
-      strips.push_back({{"y", st.y},
-                        {"width", st.width},
-                        {"circulation", st.circulation},
-                        {"downwash", st.downwash},
-                        {"Kp", st.kp},
-                        {"CL_vortex", st.cl_vortex}});
-    o["strips"] = strips;
-    o["wake"] = {{"model", std::string(to_string(p.wake.model))},
-                 {"iterations", p.wake.iterations},
-                 {"converged", p.wake.converged},
-                 {"residual_deg", p.wake.residual_deg}};
-    if (p.derivatives) {
-      json d;
-      if (p.derivatives->dCL_dalpha_per_deg) d["dCL_dalpha_per_deg"] = *p.derivatives->dCL_dalpha_per_deg;
-      if (p.derivatives->dCM_dalpha_per_deg) d["dCM_dalpha_per_deg"] = *p.derivatives->dCM_dalpha_per_deg;
-      if (!p.derivatives->dCL_ddelta_per_deg.empty()) {
-        d["dCL_ddelta_per_deg"] = p.derivatives->dCL_ddelta_per_deg;
-        d["dCM_ddelta_per_deg"] = p.derivatives->dCM_ddelta_per_deg;
-      }
-      o["derivatives"] = d;
-    }
-    pts.push_back(o);
-  }
+  for (const PointResult& p : r.points) pts.push_back(point_to_json(p));
   j["points"] = pts;
   return j;
 }
 
-namespace {
 // nlohmann::json writes NaN and Inf as null: a non-finite number anywhere in a
 // result is an error, never output (the path names the field).
 void require_finite(const nlohmann::json& j, const std::string& path) {
   if (j.is_number_float() && !std::isfinite(j.get<double>()))
-    throw std::runtime_error("non-finite value in the result at " + path + "; no output written");
+    throw NonFiniteError("non-finite value (" + std::to_string(j.get<double>()) + ") in the result at " + path +
+                         "; no output written");
   if (j.is_object())
     for (auto it = j.begin(); it != j.end(); ++it) require_finite(*it, path + "." + it.key());
   if (j.is_array())
     for (std::size_t i = 0; i < j.size(); ++i) require_finite(j[i], path + "[" + std::to_string(i) + "]");
 }
-}  // namespace
 
-std::string write_json(const Result& r) {
-  const nlohmann::json j = to_json(r);
+std::string write_json(const Result& r) { return write_json_meta(r, ResultMeta{}); }
+
+std::string write_json_meta(const Result& r, const ResultMeta& meta) {
+  const nlohmann::json j = to_json(r, meta);
   require_finite(j, "result");
   return j.dump(2) + "\n";
 }
@@ -90,7 +107,122 @@ std::string num(double v) {
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
 }
+
+// Field access for the JSON readers: a clear message naming the field.
+const nlohmann::json& at(const nlohmann::json& j, const char* key, const std::string& where) {
+  if (!j.is_object() || !j.contains(key)) throw std::runtime_error(where + ": missing field '" + key + "'");
+  return j.at(key);
+}
+double dbl(const nlohmann::json& j, const char* key, const std::string& where) {
+  const auto& v = at(j, key, where);
+  if (!v.is_number()) throw std::runtime_error(where + "." + key + ": expected a number");
+  return v.get<double>();
+}
+std::vector<double> dbls(const nlohmann::json& v, const std::string& where) {
+  if (!v.is_array()) throw std::runtime_error(where + ": expected an array of numbers");
+  std::vector<double> out;
+  for (const auto& e : v) {
+    if (!e.is_number()) throw std::runtime_error(where + ": expected an array of numbers");
+    out.push_back(e.get<double>());
+  }
+  return out;
+}
 }  // namespace
+
+PointResult point_from_json(const nlohmann::json& j) {
+  const std::string w = "point";
+  PointResult p;
+  const auto& idx = at(j, "index", w);
+  if (!idx.is_number_unsigned()) throw std::runtime_error("point.index: expected a non-negative integer");
+  p.index = idx.get<std::size_t>();
+  const std::string wi = "points[index " + std::to_string(p.index) + "]";
+  p.point.alpha_deg = dbl(j, "alpha_deg", wi);
+  const auto& h = at(j, "height_over_span", wi);
+  if (!h.is_null()) p.point.height_over_span = dbl(j, "height_over_span", wi);
+  p.point.flap_deflections_deg = dbls(at(j, "flap_deflections_deg", wi), wi + ".flap_deflections_deg");
+  Loads& l = p.loads;
+  l.CL_potential = dbl(j, "CL_potential", wi);
+  l.CL_vortex = dbl(j, "CL_vortex", wi);
+  l.CL = dbl(j, "CL", wi);
+  l.CM_potential = dbl(j, "CM_potential", wi);
+  l.CM_vortex = dbl(j, "CM_vortex", wi);
+  l.CM = dbl(j, "CM", wi);
+  l.Kp = dbl(j, "Kp", wi);
+  l.Kv = dbl(j, "Kv", wi);
+  p.rcond = at(j, "rcond", wi).is_null() ? 0.0 : dbl(j, "rcond", wi);
+  const auto& strips = at(j, "strips", wi);
+  if (!strips.is_array()) throw std::runtime_error(wi + ".strips: expected an array");
+  for (const auto& s : strips) {
+    const std::string ws = wi + ".strips[]";
+    l.strips.push_back({dbl(s, "y", ws), dbl(s, "width", ws), dbl(s, "circulation", ws), dbl(s, "downwash", ws),
+                        dbl(s, "Kp", ws), dbl(s, "CL_vortex", ws)});
+  }
+  const auto& wk = at(j, "wake", wi);
+  const auto& model = at(wk, "model", wi + ".wake");
+  if (model == "flat") p.wake.model = WakeModel::flat;
+  else if (model == "relaxed") p.wake.model = WakeModel::relaxed;
+  else throw std::runtime_error(wi + ".wake.model: expected \"flat\" or \"relaxed\"");
+  const auto& it = at(wk, "iterations", wi + ".wake");
+  const auto& cv = at(wk, "converged", wi + ".wake");
+  if (!it.is_number_integer() || !cv.is_boolean())
+    throw std::runtime_error(wi + ".wake: iterations must be an integer and converged a boolean");
+  p.wake.iterations = it.get<int>();
+  p.wake.converged = cv.get<bool>();
+  p.wake.residual_deg = dbl(wk, "residual_deg", wi + ".wake");
+  if (j.contains("derivatives")) {
+    const auto& d = j.at("derivatives");
+    const std::string wd = wi + ".derivatives";
+    Derivatives dv;
+    if (d.contains("dCL_dalpha_per_deg")) dv.dCL_dalpha_per_deg = dbl(d, "dCL_dalpha_per_deg", wd);
+    if (d.contains("dCM_dalpha_per_deg")) dv.dCM_dalpha_per_deg = dbl(d, "dCM_dalpha_per_deg", wd);
+    if (d.contains("dCL_ddelta_per_deg")) {
+      dv.dCL_ddelta_per_deg = dbls(d.at("dCL_ddelta_per_deg"), wd + ".dCL_ddelta_per_deg");
+      dv.dCM_ddelta_per_deg = dbls(at(d, "dCM_ddelta_per_deg", wd), wd + ".dCM_ddelta_per_deg");
+    }
+    p.derivatives = dv;
+  }
+  return p;
+}
+
+Result result_from_json(const nlohmann::json& j) {
+  const std::string w = "result";
+  if (!j.is_object() || !j.contains("schema") || j.at("schema") != kResultSchema)
+    throw std::runtime_error(std::string("not a ") + kResultSchema + " document");
+  Result r;
+  const auto& v = at(j, "variant", w);
+  if (v == "legacy") r.variant = Variant::legacy;
+  else if (v == "reference") r.variant = Variant::reference;
+  else throw std::runtime_error("result.variant: expected \"legacy\" or \"reference\"");
+  const auto& s = at(j, "solver", w);
+  if (!s.is_string()) throw std::runtime_error("result.solver: expected a string");
+  r.solver = s.get<std::string>();
+  const auto& g = at(j, "geometry", w);
+  r.geometry = {dbl(g, "span", "geometry"), dbl(g, "area", "geometry"), dbl(g, "aspect_ratio", "geometry"),
+                dbl(g, "mean_chord", "geometry")};
+  const auto& ref = at(j, "reference", w);
+  r.reference_area = dbl(ref, "area", "reference");
+  r.reference_chord = dbl(ref, "chord", "reference");
+  r.moment_x = dbl(ref, "moment_x", "reference");
+  const auto& pts = at(j, "points", w);
+  if (!pts.is_array()) throw std::runtime_error("result.points: expected an array");
+  for (const auto& p : pts) r.points.push_back(point_from_json(p));
+  return r;
+}
+
+ResultMeta meta_from_json(const nlohmann::json& j) {
+  ResultMeta m;
+  if (j.contains("case_fingerprint") && j.at("case_fingerprint").is_string())
+    m.case_fingerprint = j.at("case_fingerprint").get<std::string>();
+  if (j.contains("shard")) {
+    const auto& s = j.at("shard");
+    if (!s.is_object() || !s.contains("index") || !s.contains("count") || !s.contains("total_points") ||
+        !s.at("index").is_number_integer() || !s.at("count").is_number_integer() ||
+        !s.at("total_points").is_number_unsigned())
+      throw std::runtime_error("result.shard: expected {index, count, total_points} integers");
+    m.shard = ShardInfo{s.at("index").get<int>(), s.at("count").get<int>(), s.at("total_points").get<std::size_t>()};
+  }
+  return m;
+}
 
 std::string write_csv(const Result& r) {
   require_finite(to_json(r), "result");
@@ -99,7 +231,7 @@ std::string write_csv(const Result& r) {
   os << "alpha_deg,height_over_span";
   for (std::size_t f = 0; f < nflaps; ++f) os << ",flap" << f << "_deflection_deg";
   os << ",CL_potential,CL_vortex,CL,CM_potential,CM_vortex,CM,Kp,Kv,wake_model,wake_iterations,wake_converged,"
-        "wake_residual_deg\n";
+        "wake_residual_deg,rcond,rcond_warn_below,index\n";
   for (const PointResult& p : r.points) {
     os << num(p.point.alpha_deg) << "," << (p.point.height_over_span ? num(*p.point.height_over_span) : "");
     for (double d : p.point.flap_deflections_deg) os << "," << num(d);
@@ -107,7 +239,8 @@ std::string write_csv(const Result& r) {
     os << "," << num(l.CL_potential) << "," << num(l.CL_vortex) << "," << num(l.CL) << "," << num(l.CM_potential)
        << "," << num(l.CM_vortex) << "," << num(l.CM) << "," << num(l.Kp) << "," << num(l.Kv) << ","
        << to_string(p.wake.model) << "," << p.wake.iterations << "," << (p.wake.converged ? "true" : "false") << ","
-       << num(p.wake.residual_deg) << "\n";
+       << num(p.wake.residual_deg) << "," << (p.rcond > 0.0 ? num(p.rcond) : "") << "," << num(kRcondWarnBelow)
+       << "," << p.index << "\n";
   }
   return os.str();
 }
@@ -137,7 +270,7 @@ std::string write_table(const Result& r) {
     else std::snprintf(hb, sizeof hb, "free");
     char wk[64];
     std::snprintf(wk, sizeof wk, "%s %d%s", std::string(to_string(p.wake.model)).c_str(), p.wake.iterations,
-                  p.wake.converged ? "" : " (trunc.)");
+                  p.wake.converged || p.wake.model == WakeModel::flat ? "" : " (trunc.)");  // flat: not iterated
     const Loads& l = p.loads;
     std::snprintf(buf, sizeof buf, "%8.3f %8s %-14s %9.4f %9.4f %9.4f %9.4f %9.4f %9.4f %8.4f %8.4f %-14s\n",
                   p.point.alpha_deg, hb, fl.c_str(), l.CL_potential, l.CL_vortex, l.CL, l.CM_potential, l.CM_vortex,

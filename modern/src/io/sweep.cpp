@@ -1,0 +1,308 @@
+// io/sweep.cpp
+#include "vlmfig/io/sweep.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <sstream>
+
+namespace vlmfig::io {
+
+std::string case_fingerprint(std::string_view case_bytes, Variant variant, std::string_view solver,
+                             std::string_view program_version) {
+  // FNV-1a, 64 bit; fields separated by a NUL so that no two inputs collide
+  // by concatenation.
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  auto feed = [&h](std::string_view s) {
+    for (unsigned char ch : s) {
+      h ^= ch;
+      h *= 0x100000001b3ULL;
+    }
+    h *= 0x100000001b3ULL;  // a NUL separator byte (h ^= 0 is a no-op)
+  };
+  feed(case_bytes);
+  feed(to_string(variant));
+  feed(solver);
+  feed(program_version);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "fnv1a64:%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+ShardSpec parse_shard(std::string_view text) {
+  const std::string rule = "--shard = '" + std::string(text) + "': must be K/N with integers 1 <= K <= N";
+  const auto slash = text.find('/');
+  if (slash == std::string_view::npos) throw SweepError(rule);
+  ShardSpec s;
+  const std::string_view k = text.substr(0, slash), n = text.substr(slash + 1);
+  const auto rk = std::from_chars(k.data(), k.data() + k.size(), s.index);
+  const auto rn = std::from_chars(n.data(), n.data() + n.size(), s.count);
+  if (k.empty() || n.empty() || rk.ec != std::errc() || rk.ptr != k.data() + k.size() || rn.ec != std::errc() ||
+      rn.ptr != n.data() + n.size() || s.count < 1 || s.index < 1 || s.index > s.count)
+    throw SweepError(rule);
+  return s;
+}
+
+std::size_t shard_size(std::size_t total_points, const ShardSpec& s) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < total_points; ++i) n += in_shard(i, s) ? 1 : 0;
+  return n;
+}
+
+namespace {
+nlohmann::json shard_json(const std::optional<ShardInfo>& s) {
+  if (!s) return nullptr;
+  return {{"index", s->index}, {"count", s->count}, {"total_points", s->total_points}};
+}
+}  // namespace
+
+std::string journal_header_line(const JournalHeader& h) {
+  nlohmann::json j;
+  j["journal"] = kJournalSchema;
+  j["case_fingerprint"] = h.case_fingerprint;
+  j["shard"] = shard_json(h.shard);
+  j["total_points"] = h.total_points;
+  return j.dump();
+}
+
+std::string journal_point_line(const PointResult& p) {
+  const nlohmann::json j = point_to_json(p);
+  require_finite(j, "result.points[index " + std::to_string(p.index) + "]");
+  return j.dump();
+}
+
+Journal parse_journal(const std::string& text, const std::string& source) {
+  Journal jr;
+  std::vector<std::string> lines;
+  std::size_t start = 0;
+  bool tail_incomplete = false;
+  while (start < text.size()) {
+    const auto nl = text.find('\n', start);
+    if (nl == std::string::npos) {
+      lines.push_back(text.substr(start));
+      tail_incomplete = true;
+      break;
+    }
+    lines.push_back(text.substr(start, nl - start));
+    start = nl + 1;
+  }
+  if (tail_incomplete) {  // killed while writing its last line
+    lines.pop_back();
+    jr.dropped_incomplete_tail = true;
+  }
+  if (lines.empty()) throw SweepError(source + ": empty journal (no header line); delete it to start afresh");
+  nlohmann::json h;
+  try {
+    h = nlohmann::json::parse(lines[0]);
+  } catch (const std::exception&) {
+    throw SweepError(source + ": line 1 is not a " + kJournalSchema + " header; delete the file to start afresh");
+  }
+  if (!h.is_object() || h.value("journal", "") != kJournalSchema || !h.contains("case_fingerprint") ||
+      !h.at("case_fingerprint").is_string() || !h.contains("total_points") ||
+      !h.at("total_points").is_number_unsigned())
+    throw SweepError(source + ": line 1 is not a " + kJournalSchema + " header; delete the file to start afresh");
+  jr.header.case_fingerprint = h.at("case_fingerprint").get<std::string>();
+  jr.header.total_points = h.at("total_points").get<std::size_t>();
+  if (h.contains("shard") && !h.at("shard").is_null()) {
+    nlohmann::json wrap = {{"shard", h.at("shard")}};
+    try {
+      jr.header.shard = meta_from_json(wrap).shard;
+    } catch (const std::exception& e) {
+      throw SweepError(source + ": line 1: " + e.what());
+    }
+  }
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    try {
+      jr.points.push_back(point_from_json(nlohmann::json::parse(lines[i])));
+    } catch (const std::exception& e) {
+      throw SweepError(source + ": line " + std::to_string(i + 1) + " is damaged (" + e.what() +
+                       "); delete the file to start afresh");
+    }
+  }
+  return jr;
+}
+
+JournalWriter::JournalWriter(std::string path, const std::string& initial) : path_(std::move(path)) {
+  const std::string tmp = path_ + ".new." + std::to_string(::getpid());
+  auto fail = [&](const std::string& what) {
+    const std::string msg = "cannot write the journal " + path_ + " (" + what + ": " + std::strerror(errno) + ")";
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+    ::unlink(tmp.c_str());
+    throw SweepError(msg);
+  };
+  fd_ = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0) fail("open");
+  std::size_t off = 0;
+  while (off < initial.size()) {
+    const ssize_t n = ::write(fd_, initial.data() + off, initial.size() - off);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) fail("write");
+    off += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd_) != 0) fail("fsync");
+  if (::rename(tmp.c_str(), path_.c_str()) != 0) fail("rename");
+}
+
+JournalWriter::~JournalWriter() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void JournalWriter::append(const std::string& line) {
+  if (fd_ < 0) throw SweepError("journal " + path_ + " is closed");
+  const std::string text = line + "\n";
+  std::size_t off = 0;
+  while (off < text.size()) {
+    const ssize_t n = ::write(fd_, text.data() + off, text.size() - off);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw SweepError("writing the journal " + path_ + " failed (" + std::strerror(errno) + ")");
+    off += static_cast<std::size_t>(n);
+  }
+  if (::fdatasync(fd_) != 0)
+    throw SweepError("syncing the journal " + path_ + " failed (" + std::strerror(errno) + ")");
+}
+
+void JournalWriter::remove() {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  ::unlink(path_.c_str());
+}
+
+std::pair<Result, ResultMeta> merge_shards(const std::vector<std::pair<std::string, nlohmann::json>>& docs) {
+  if (docs.empty()) throw SweepError("nothing to merge (give the shard outputs)");
+  std::optional<ShardInfo> first;
+  std::string fingerprint;
+  nlohmann::json header;  // everything but points and shard: identical in every shard
+  std::map<std::size_t, std::pair<PointResult, std::string>> points;  // index -> point, file
+  std::map<int, std::string> seen_shards;
+  Result base;
+  for (const auto& [name, doc] : docs) {
+    ResultMeta meta;
+    Result r;
+    try {
+      r = result_from_json(doc);
+      meta = meta_from_json(doc);
+    } catch (const std::exception& e) {
+      throw SweepError(name + ": " + e.what());
+    }
+    if (!meta.shard)
+      throw SweepError(name + ": not a shard output (no \"shard\" field; write it with vlmfig run --shard K/N)");
+    if (meta.case_fingerprint.empty()) throw SweepError(name + ": no case_fingerprint");
+    nlohmann::json h = doc;
+    h.erase("points");
+    h.erase("shard");
+    if (!first) {
+      first = meta.shard;
+      fingerprint = meta.case_fingerprint;
+      header = h;
+      base = r;
+    } else {
+      if (meta.case_fingerprint != fingerprint)
+        throw SweepError(name + ": case fingerprint " + meta.case_fingerprint + " differs from " + docs[0].first +
+                         " (" + fingerprint +
+                         "): the shards come from different cases, variants, solvers or program versions");
+      if (meta.shard->count != first->count || meta.shard->total_points != first->total_points)
+        throw SweepError(name + ": shard " + std::to_string(meta.shard->index) + "/" +
+                         std::to_string(meta.shard->count) + " of " + std::to_string(meta.shard->total_points) +
+                         " points does not match " + docs[0].first + " (shard " + std::to_string(first->index) + "/" +
+                         std::to_string(first->count) + " of " + std::to_string(first->total_points) + " points)");
+      if (h != header)
+        throw SweepError(name + ": header fields (geometry, reference, ...) differ from " + docs[0].first);
+    }
+    const auto [it, fresh] = seen_shards.emplace(meta.shard->index, name);
+    if (!fresh)
+      throw SweepError(name + ": shard " + std::to_string(meta.shard->index) + "/" + std::to_string(meta.shard->count) +
+                       " given twice (also " + it->second + ")");
+    for (PointResult& p : r.points) {
+      if (p.index >= meta.shard->total_points)
+        throw SweepError(name + ": point index " + std::to_string(p.index) + " is beyond the sweep's " +
+                         std::to_string(meta.shard->total_points) + " points");
+      const std::size_t idx = p.index;
+      const auto [pit, pfresh] = points.emplace(idx, std::make_pair(std::move(p), name));
+      if (!pfresh)
+        throw SweepError(name + ": point " + std::to_string(idx) + " overlaps with " + pit->second.second +
+                         " (each point must come from exactly one shard)");
+    }
+  }
+  std::vector<std::size_t> missing;
+  for (std::size_t i = 0; i < first->total_points; ++i)
+    if (!points.count(i)) missing.push_back(i);
+  if (!missing.empty()) {
+    std::ostringstream os;
+    os << missing.size() << " of " << first->total_points << " points missing (indices";
+    for (std::size_t k = 0; k < std::min<std::size_t>(missing.size(), 10); ++k) os << " " << missing[k];
+    if (missing.size() > 10) os << " ...";
+    os << "); missing shards:";
+    for (int k = 1; k <= first->count; ++k)
+      if (!seen_shards.count(k)) os << " " << k << "/" << first->count;
+    throw SweepError(os.str());
+  }
+  base.points.clear();
+  for (auto& [idx, pp] : points) base.points.push_back(std::move(pp.first));
+  ResultMeta meta;
+  meta.case_fingerprint = fingerprint;
+  return {base, meta};
+}
+
+// "point 3 (alpha 15 deg, h/b 0.1, flaps 10/-5 deg)"
+std::string describe_point(const PointResult& p) {
+  std::ostringstream os;
+  os << "point " << p.index << " (alpha " << p.point.alpha_deg << " deg, h/b ";
+  if (p.point.height_over_span)
+    os << *p.point.height_over_span;
+  else
+    os << "free air";
+  os << ", flaps ";
+  if (p.point.flap_deflections_deg.empty()) os << "none";
+  for (std::size_t f = 0; f < p.point.flap_deflections_deg.size(); ++f)
+    os << (f ? "/" : "") << p.point.flap_deflections_deg[f];
+  if (!p.point.flap_deflections_deg.empty()) os << " deg";
+  os << ")";
+  return os.str();
+}
+
+std::vector<std::string> point_warnings(const PointResult& p, const WakeOptions& wake) {
+  std::vector<std::string> w;
+  if (p.wake.model == WakeModel::relaxed && !p.wake.converged) {
+    std::ostringstream os;
+    os << describe_point(p) << ": relaxed wake not converged in " << p.wake.iterations
+       << " iterations (stopped at wake.max_iterations = " << wake.max_iterations
+       << " before passing the convergence test; residual " << p.wake.residual_deg << " deg, tolerance "
+       << wake.tolerance_deg << " deg)";
+    w.push_back(os.str());
+  }
+  if (p.rcond > 0.0 && p.rcond < kRcondWarnBelow) {
+    std::ostringstream os;
+    os << describe_point(p) << ": influence matrix ill-conditioned (rcond " << p.rcond << " < " << kRcondWarnBelow
+       << "; fewer than 5 significant digits guaranteed)";
+    w.push_back(os.str());
+  }
+  return w;
+}
+
+std::string format_progress(std::size_t done, std::size_t total, std::size_t done_this_run, double elapsed_s) {
+  std::ostringstream os;
+  const int pct = total ? static_cast<int>(100.0 * static_cast<double>(done) / static_cast<double>(total)) : 100;
+  os << done << "/" << total << " points (" << pct << "%)";
+  if (done_this_run > 0 && elapsed_s > 0.0) {
+    const double rate = static_cast<double>(done_this_run) / elapsed_s;
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.3g", rate);
+    os << ", " << buf << " points/s";
+    const double left = static_cast<double>(total - std::min(done, total)) / rate;
+    const long s = std::lround(left);
+    std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+    os << ", " << buf << " left";
+  }
+  return os.str();
+}
+
+}  // namespace vlmfig::io

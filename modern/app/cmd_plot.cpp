@@ -1,0 +1,72 @@
+// vlmfig plot RESULT.json [--out DIR] [--data-root DIR] [--case CASE.toml]
+//   SVG plots of a sweep (plot/sweep_plots.hpp, docs/views.md);
+//   exit 0 written, 1 failed, 2 bad input or unwritable --out.
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "vlmfig/io/diff.hpp"
+#include "vlmfig/io/toml_reader.hpp"
+#include "vlmfig/plot/svg.hpp"
+#include "vlmfig/plot/sweep_plots.hpp"
+#include "vlmfig/report/report.hpp"
+
+namespace vlmfig::cli {
+namespace {
+
+struct PlotArgs {
+  std::string result_file, out = "plots", data_root, case_file;
+};
+
+std::pair<CLI::App*, Runner> add_plot(CLI::App& app, const Context& ctx) {
+  auto o = std::make_shared<PlotArgs>();
+  CLI::App* plot = app.add_subcommand(
+      "plot", "SVG plots of a result: cl_alpha, cm_cl, ground_effect, control_derivatives (docs/views.md)");
+  plot->add_option("result", o->result_file, "vlmfig-result/1 JSON file (vlmfig run --format json)")->required();
+  plot->add_option("--out", o->out, "output directory (created if needed)")->capture_default_str();
+  plot->add_option("--data-root", o->data_root,
+                   "repository root holding validation_data/ for experimental overlays (default: found from the "
+                   "current directory, then from this executable)");
+  plot->add_option("--case", o->case_file,
+                   "the case file of the result (TOML): enables the planform-shape check of the overlays");
+  const std::filesystem::path self = ctx.self;
+  return {plot, [o, self] {
+            try {
+              vlmfig::plot::require_writable_directory(o->out);
+            } catch (const std::exception& e) {
+              std::cerr << "vlmfig plot: --out: " << e.what() << "\n";
+              return 2;
+            }
+            nlohmann::json doc;
+            vlmfig::plot::PlotOptions po;
+            try {
+              doc = vlmfig::io::read_result_file(o->result_file);
+              if (!o->case_file.empty()) po.shape = vlmfig::plot::planform_shape(vlmfig::io::read_case_file(o->case_file));
+            } catch (const std::exception& e) {
+              std::cerr << "vlmfig plot: " << e.what() << "\n";
+              return 2;
+            }
+            po.data_root = o->data_root.empty() ? vlmfig::report::find_repository_root(std::filesystem::current_path())
+                                                : std::filesystem::path(o->data_root);
+            if (po.data_root.empty()) po.data_root = vlmfig::report::find_repository_root(self.parent_path());
+            if (!o->data_root.empty() && !std::filesystem::is_directory(po.data_root / "validation_data")) {
+              std::cerr << "vlmfig plot: --data-root " << o->data_root << ": no validation_data/ directory there\n";
+              return 2;
+            }
+            po.title = std::filesystem::path(o->result_file).filename().string();
+            try {
+              const auto set = vlmfig::plot::make_sweep_plots(doc, po);
+              for (const auto& n : set.notes) std::cerr << "vlmfig plot: " << n << "\n";
+              for (const auto& s : set.skipped) std::cerr << "vlmfig plot: skipped " << s << "\n";
+              for (const auto& p : vlmfig::plot::write_plot_set(set, o->out)) std::cout << p.string() << "\n";
+              return 0;
+            } catch (const std::exception& e) {
+              std::cerr << "vlmfig plot: " << o->result_file << ": " << e.what() << "\n";
+              return 2;
+            }
+          }};
+}
+VLMFIG_REGISTER_COMMAND(35, add_plot);
+
+}  // namespace
+}  // namespace vlmfig::cli

@@ -1,0 +1,458 @@
+// plot/sweep_plots.cpp - see plot/sweep_plots.hpp.
+#include "vlmfig/plot/sweep_plots.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "vlmfig/io/writers.hpp"
+#include "vlmfig/plot/svg.hpp"
+#include "vlmfig/report/dataset.hpp"
+
+namespace vlmfig::plot {
+namespace {
+
+using nlohmann::json;
+
+struct Pt {
+  double alpha = 0, CL = 0, CLp = 0, CLv = 0, CM = 0;
+  std::optional<double> hb;
+  std::vector<double> flaps;
+  std::vector<double> dCL_ddelta, dCM_ddelta;  // empty when absent
+};
+
+double num(const json& j, const char* key, std::size_t i) {
+  if (!j.contains(key) || !j.at(key).is_number())
+    throw std::runtime_error("points[" + std::to_string(i) + "]." + key + " is missing or not a number");
+  return j.at(key).get<double>();
+}
+
+std::vector<Pt> read_points(const json& doc) {
+  if (!doc.is_object() || !doc.contains("schema") || doc.at("schema") != io::kResultSchema)
+    throw std::runtime_error(std::string("schema: not a ") + io::kResultSchema + " document");
+  if (!doc.contains("points") || !doc.at("points").is_array()) throw std::runtime_error("points: missing or not an array");
+  std::vector<Pt> pts;
+  const json& arr = doc.at("points");
+  for (std::size_t i = 0; i < arr.size(); ++i) {
+    const json& p = arr[i];
+    Pt q;
+    q.alpha = num(p, "alpha_deg", i);
+    q.CL = num(p, "CL", i);
+    q.CLp = num(p, "CL_potential", i);
+    q.CLv = num(p, "CL_vortex", i);
+    q.CM = num(p, "CM", i);
+    if (p.contains("height_over_span") && p.at("height_over_span").is_number())
+      q.hb = p.at("height_over_span").get<double>();
+    if (p.contains("flap_deflections_deg") && p.at("flap_deflections_deg").is_array())
+      for (const json& d : p.at("flap_deflections_deg")) q.flaps.push_back(d.get<double>());
+    if (p.contains("derivatives") && p.at("derivatives").is_object()) {
+      const json& d = p.at("derivatives");
+      if (d.contains("dCL_ddelta_per_deg") && d.contains("dCM_ddelta_per_deg"))
+        for (std::size_t f = 0; f < d.at("dCL_ddelta_per_deg").size() && f < d.at("dCM_ddelta_per_deg").size(); ++f) {
+          q.dCL_ddelta.push_back(d.at("dCL_ddelta_per_deg")[f].get<double>());
+          q.dCM_ddelta.push_back(d.at("dCM_ddelta_per_deg")[f].get<double>());
+        }
+    }
+    pts.push_back(std::move(q));
+  }
+  return pts;
+}
+
+std::string g(double v) {  // labels
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  std::string s = b;
+  if (s == "-0") s = "0";
+  return s;
+}
+std::string id_num(double v) {  // ids: no '-' ambiguity
+  std::string s = g(v);
+  for (char& c : s)
+    if (c == '-') c = 'm';
+  return s;
+}
+
+std::string flaps_label(const std::vector<double>& f) {
+  if (f.empty()) return "";
+  std::string s = f.size() == 1 ? "flap " : "flaps ";
+  for (std::size_t i = 0; i < f.size(); ++i) s += (i ? "/" : "") + g(f[i]);
+  return s + " deg";
+}
+std::string flaps_id(const std::vector<double>& f) {
+  std::string s;
+  for (double d : f) s += "_f" + id_num(d);
+  return s;
+}
+
+// Groups in order of first appearance (the sweep order), members in order.
+template <class Key>
+std::vector<std::pair<Key, std::vector<std::size_t>>> group_by(const std::vector<Pt>& pts, Key (*key)(const Pt&)) {
+  std::vector<std::pair<Key, std::vector<std::size_t>>> out;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Key k = key(pts[i]);
+    auto it = std::find_if(out.begin(), out.end(), [&](const auto& e) { return e.first == k; });
+    if (it == out.end()) out.push_back({k, {i}});
+    else it->second.push_back(i);
+  }
+  return out;
+}
+
+struct SettingKey {  // (h/b, flaps)
+  std::optional<double> hb;
+  std::vector<double> flaps;
+  bool operator==(const SettingKey&) const = default;
+};
+SettingKey setting_of(const Pt& p) { return {p.hb, p.flaps}; }
+
+struct AlphaKey {  // (alpha, flaps)
+  double alpha;
+  std::vector<double> flaps;
+  bool operator==(const AlphaKey&) const = default;
+};
+AlphaKey alpha_of(const Pt& p) { return {p.alpha, p.flaps}; }
+
+std::string setting_label(const SettingKey& k) {
+  std::string s = k.hb ? "h/b = " + g(*k.hb) : std::string("free air");
+  if (!k.flaps.empty()) s += ", " + flaps_label(k.flaps);
+  return s;
+}
+std::string setting_id(const SettingKey& k) { return (k.hb ? "hb" + id_num(*k.hb) : std::string("free")) + flaps_id(k.flaps); }
+
+bool all_zero(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double d) { return d == 0.0; });
+}
+
+std::string unquote(std::string s) {
+  if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = s.substr(1, s.size() - 2);
+  return s;
+}
+
+// Measured CL vs alpha of matching experimental data sets.
+std::vector<Series> experiment_overlay(const json& doc, const std::vector<Pt>& pts, const PlotOptions& opt,
+                                       std::vector<std::string>& notes) {
+  std::vector<Series> out;
+  if (opt.data_root.empty()) {
+    notes.push_back("experimental overlay: no repository root (validation_data/) found; pass --data-root");
+    return out;
+  }
+  const bool free_clean = std::any_of(pts.begin(), pts.end(), [](const Pt& p) { return !p.hb && all_zero(p.flaps); });
+  if (!free_clean) {
+    notes.push_back("experimental overlay: none (no free-air point with all flaps at zero)");
+    return out;
+  }
+  if (opt.shape && !opt.shape->flat_pointed_delta) {
+    notes.push_back("experimental overlay: none (the case is not a flat pointed delta: " + opt.shape->reason + ")");
+    return out;
+  }
+  const json* geo = doc.contains("geometry") ? &doc.at("geometry") : nullptr;
+  if (!geo || !geo->contains("aspect_ratio") || !geo->at("aspect_ratio").is_number()) {
+    notes.push_back("experimental overlay: none (geometry.aspect_ratio missing from the result)");
+    return out;
+  }
+  const double ar = geo->at("aspect_ratio").get<double>();
+  std::vector<report::DataSet> sets;
+  try {
+    sets = report::discover_datasets(opt.data_root / "validation_data");
+  } catch (const std::exception& e) {
+    notes.push_back(std::string("experimental overlay: none (") + e.what() + ")");
+    return out;
+  }
+  int color = 6;  // black markers, after the computed series' colours
+  for (const report::DataSet& ds : sets) {
+    if (ds.kind != "experiment") continue;
+    auto gv = [&](const std::map<std::string, std::string>& m, const char* k) {
+      auto it = m.find(k);
+      return it == m.end() ? std::string() : unquote(it->second);
+    };
+    if (gv(ds.geometry, "planform").find("pointed_delta") == std::string::npos) continue;
+    if (gv(ds.conditions, "ground").rfind("none", 0) != 0) continue;
+    const std::string ar_col = gv(ds.geometry, "aspect_ratio_column");
+    std::string a_col, cl_col;
+    for (const auto& [col, meta] : ds.column_meta) {
+      auto q = meta.find("quantity"), r = meta.find("role");
+      if (q == meta.end() || r == meta.end()) continue;
+      if (unquote(q->second) == "alpha_deg" && unquote(r->second) == "independent") a_col = col;
+      if (unquote(q->second) == "CL" && unquote(r->second) == "dependent") cl_col = col;
+    }
+    if (ar_col.empty() || a_col.empty() || cl_col.empty()) continue;
+    const std::vector<report::RowClass> cls = report::classify(ds);
+    // Rows of the matching aspect ratio, per series rule (-1: in no rule).
+    std::map<int, std::pair<std::vector<std::size_t>, std::vector<std::size_t>>> by_rule;  // compared, separate
+    double matched_ar = 0.0;
+    for (std::size_t r = 0; r < ds.rows.size(); ++r) {
+      const auto a = report::number(ds.rows[r], ar_col);
+      if (!a || std::fabs(ar - *a) > kAspectRatioTolerance * *a) continue;
+      if (cls[r].status == report::RowStatus::excluded) continue;
+      if (!report::number(ds.rows[r], a_col) || !report::number(ds.rows[r], cl_col)) continue;
+      matched_ar = *a;
+      const int rule = cls[r].series.empty() ? -1 : cls[r].series.front();
+      auto& slot = by_rule[rule];
+      (cls[r].status == report::RowStatus::separate ? slot.second : slot.first).push_back(r);
+    }
+    if (by_rule.empty()) continue;
+    std::string note = "experimental overlay: " + ds.id + " (A = " + g(matched_ar) + ", result A = " + g(ar) +
+                       ", tolerance " + g(100 * kAspectRatioTolerance) + " %)";
+    if (!opt.shape) note += "; planform shape not checked (no case: matched on aspect ratio and free air only)";
+    notes.push_back(note);
+    for (const auto& [rule, rows] : by_rule) {
+      const std::string rid = rule >= 0 ? ds.series[static_cast<std::size_t>(rule)].id : std::string("all");
+      const std::string rdesc = rule >= 0 ? ds.series[static_cast<std::size_t>(rule)].description : ds.id;
+      for (int part = 0; part < 2; ++part) {
+        const auto& idx = part == 0 ? rows.first : rows.second;
+        if (idx.empty()) continue;
+        Series s;
+        s.id = "exp_" + ds.id + "_" + rid + (part ? "_separate" : "");
+        s.label = "measured: " + rdesc + (part ? " (reported separately)" : "");
+        s.style = Style::markers;
+        s.hollow = part == 1;
+        s.color = color;
+        for (std::size_t r : idx) {
+          s.x.push_back(*report::number(ds.rows[r], a_col));
+          s.y.push_back(*report::number(ds.rows[r], cl_col));
+        }
+        out.push_back(std::move(s));
+      }
+      ++color;
+    }
+  }
+  if (out.empty()) notes.push_back("experimental overlay: no data set matches A = " + g(ar) + " in free air");
+  return out;
+}
+
+std::string title_of(const PlotOptions& opt, const std::string& what) {
+  return opt.title.empty() ? what : opt.title + ": " + what;
+}
+
+}  // namespace
+
+PlanformShape planform_shape(const Case& c) {
+  const Planform& p = c.planform;
+  auto no = [](std::string r) { return PlanformShape{false, std::move(r)}; };
+  if (p.leading_edge_sweep_deg.size() != 1) return no("cranked leading edge");
+  if (std::any_of(p.trailing_edge_sweep_deg.begin(), p.trailing_edge_sweep_deg.end(), [](double d) { return d != 0.0; }))
+    return no("swept trailing edge");
+  if (p.tip_chord != 0.0) return no("tip chord " + g(p.tip_chord));
+  if (p.notch_chord && *p.notch_chord != 0.0) return no("notched trailing edge");
+  if (p.dihedral_deg != 0.0) return no("dihedral");
+  if (!c.surface.empty()) return no("camber or twist");
+  return {true, ""};
+}
+
+PlotSet make_sweep_plots(const json& doc, const PlotOptions& opt) {
+  const std::vector<Pt> pts = read_points(doc);
+  PlotSet set;
+  if (pts.empty()) {
+    for (const char* f : {"cl_alpha.svg", "cm_cl.svg", "ground_effect.svg", "control_derivatives.svg"})
+      set.skipped.push_back(std::string(f) + ": the result has no points");
+    return set;
+  }
+  const auto settings = group_by<SettingKey>(pts, setting_of);
+  auto sorted_by_alpha = [&](std::vector<std::size_t> idx) {
+    std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return pts[a].alpha < pts[b].alpha; });
+    return idx;
+  };
+  const bool alpha_sweep = std::any_of(settings.begin(), settings.end(), [&](const auto& s) {
+    for (std::size_t i : s.second)
+      if (pts[i].alpha != pts[s.second.front()].alpha) return true;
+    return false;
+  });
+
+  // cl_alpha.svg and cm_cl.svg
+  if (alpha_sweep) {
+    Figure f;
+    f.title = title_of(opt, "lift vs angle of attack");
+    f.columns = 3;
+    struct Q {
+      const char* id;
+      const char* label;
+      double Pt::*field;
+    };
+    const Q qs[] = {{"CL", "CL (total)", &Pt::CL}, {"CL_potential", "CL_potential", &Pt::CLp}, {"CL_vortex", "CL_vortex", &Pt::CLv}};
+    for (const Q& q : qs) {
+      Panel p;
+      p.id = q.id;
+      p.title = q.label;
+      p.x_label = "alpha (deg)";
+      p.y_label = q.label;
+      for (const auto& [key, idx] : settings) {
+        Series s;
+        s.id = setting_id(key);
+        s.label = setting_label(key);
+        for (std::size_t i : sorted_by_alpha(idx)) {
+          s.x.push_back(pts[i].alpha);
+          s.y.push_back(pts[i].*(q.field));
+        }
+        p.series.push_back(std::move(s));
+      }
+      if (std::string(q.id) == "CL")
+        for (Series& s : experiment_overlay(doc, pts, opt, set.notes)) p.series.push_back(std::move(s));
+      f.panels.push_back(std::move(p));
+    }
+    f.notes = set.notes;
+    f.notes.push_back("coefficients on the planform area; lines: vlmfig (" +
+                      (doc.contains("variant") && doc.at("variant").is_string() ? doc.at("variant").get<std::string>()
+                                                                               : std::string("?")) +
+                      " variant)");
+    set.files["cl_alpha.svg"] = render_svg(f);
+
+    Figure m;
+    m.title = title_of(opt, "pitching moment vs lift");
+    Panel p;
+    p.id = "CM_CL";
+    p.title = "CM vs CL";
+    p.x_label = "CL";
+    p.y_label = "CM (positive nose-up)";
+    for (const auto& [key, idx] : settings) {
+      Series s;
+      s.id = setting_id(key);
+      s.label = setting_label(key);
+      for (std::size_t i : sorted_by_alpha(idx)) {
+        s.x.push_back(pts[i].CL);
+        s.y.push_back(pts[i].CM);
+      }
+      p.series.push_back(std::move(s));
+    }
+    m.panels.push_back(std::move(p));
+    if (doc.contains("reference") && doc.at("reference").is_object()) {
+      const json& r = doc.at("reference");
+      if (r.contains("moment_x") && r.contains("chord") && r.at("moment_x").is_number() && r.at("chord").is_number())
+        m.notes.push_back("CM about x = " + g(r.at("moment_x").get<double>()) + " on the chord " +
+                          g(r.at("chord").get<double>()) + " (case length unit), points in order of alpha");
+    }
+    set.files["cm_cl.svg"] = render_svg(m);
+  } else {
+    set.skipped.push_back("cl_alpha.svg: no flap/height setting has more than one alpha");
+    set.skipped.push_back("cm_cl.svg: no flap/height setting has more than one alpha");
+  }
+
+  // ground_effect.svg
+  const auto by_alpha = group_by<AlphaKey>(pts, alpha_of);
+  {
+    Figure f;
+    f.title = title_of(opt, "ground effect");
+    f.columns = 2;
+    Panel pl, pm;
+    pl.id = "dCL";
+    pl.title = "Delta CL = CL(h/b) - CL(reference)";
+    pl.x_label = "h/b";
+    pl.y_label = "Delta CL";
+    pm.id = "dCM";
+    pm.title = "Delta CM = CM(h/b) - CM(reference)";
+    pm.x_label = "h/b";
+    pm.y_label = "Delta CM";
+    for (const auto& [key, idx] : by_alpha) {
+      std::optional<std::size_t> ref;
+      std::vector<std::size_t> ground;
+      for (std::size_t i : idx) {
+        if (!pts[i].hb) {
+          if (!ref) ref = i;
+        } else {
+          ground.push_back(i);
+        }
+      }
+      std::stable_sort(ground.begin(), ground.end(), [&](std::size_t a, std::size_t b) { return *pts[a].hb < *pts[b].hb; });
+      std::string ref_text = "free air";
+      if (!ref && ground.size() >= 2) {
+        ref = ground.back();
+        ref_text = "h/b = " + g(*pts[*ref].hb);
+      }
+      if (!ref || ground.empty()) continue;
+      Series sl, sm;
+      sl.id = sm.id = "a" + id_num(key.alpha) + flaps_id(key.flaps);
+      sl.label = sm.label = "alpha = " + g(key.alpha) + " deg" + (key.flaps.empty() ? "" : ", " + flaps_label(key.flaps)) +
+                            " (ref. " + ref_text + ")";
+      for (std::size_t i : ground) {
+        sl.x.push_back(*pts[i].hb);
+        sl.y.push_back(pts[i].CL - pts[*ref].CL);
+        sm.x.push_back(*pts[i].hb);
+        sm.y.push_back(pts[i].CM - pts[*ref].CM);
+      }
+      pl.series.push_back(std::move(sl));
+      pm.series.push_back(std::move(sm));
+    }
+    if (pl.series.empty()) {
+      set.skipped.push_back(
+          "ground_effect.svg: no alpha/flap setting has an in-ground point and a reference (free air or a larger h/b)");
+    } else {
+      f.panels.push_back(std::move(pl));
+      f.panels.push_back(std::move(pm));
+      f.notes.push_back("reference: the free-air point of the same alpha and flaps, else the largest h/b of the sweep");
+      set.files["ground_effect.svg"] = render_svg(f);
+    }
+  }
+
+  // control_derivatives.svg
+  {
+    std::size_t nflaps = 0;
+    bool any = false, any_ground = false;
+    for (const Pt& p : pts)
+      if (!p.dCL_ddelta.empty()) {
+        any = true;
+        nflaps = std::max(nflaps, p.dCL_ddelta.size());
+        if (p.hb) any_ground = true;
+      }
+    if (!any) {
+      set.skipped.push_back("control_derivatives.svg: the result holds no flap derivatives ([derivatives] flaps = true)");
+    } else if (!any_ground) {
+      set.skipped.push_back("control_derivatives.svg: flap derivatives only in free air (no h/b to plot against)");
+    } else {
+      Figure f;
+      f.title = title_of(opt, "control derivatives vs height");
+      f.columns = 2;
+      Panel pl, pm;
+      pl.id = "dCL_ddelta";
+      pl.title = "dCL/ddelta (per deg)";
+      pl.x_label = "h/b";
+      pl.y_label = "dCL/ddelta (1/deg)";
+      pm.id = "dCM_ddelta";
+      pm.title = "dCM/ddelta (per deg)";
+      pm.x_label = "h/b";
+      pm.y_label = "dCM/ddelta (1/deg)";
+      std::vector<std::string> free_notes;
+      for (std::size_t fl = 0; fl < nflaps; ++fl)
+        for (const auto& [key, idx] : by_alpha) {
+          std::vector<std::size_t> ground;
+          for (std::size_t i : idx) {
+            if (pts[i].dCL_ddelta.size() <= fl) continue;
+            if (pts[i].hb) ground.push_back(i);
+            else
+              free_notes.push_back("flap " + std::to_string(fl) + ", alpha = " + g(key.alpha) + " deg, free air: dCL/ddelta = " +
+                                   g(pts[i].dCL_ddelta[fl]) + ", dCM/ddelta = " + g(pts[i].dCM_ddelta[fl]) + " per deg");
+          }
+          if (ground.empty()) continue;
+          std::stable_sort(ground.begin(), ground.end(), [&](std::size_t a, std::size_t b) { return *pts[a].hb < *pts[b].hb; });
+          Series sl, sm;
+          sl.id = sm.id = "flap" + std::to_string(fl) + "_a" + id_num(key.alpha) + flaps_id(key.flaps);
+          sl.label = sm.label = "flap " + std::to_string(fl) + ", alpha = " + g(key.alpha) + " deg" +
+                                (key.flaps.empty() ? "" : ", " + flaps_label(key.flaps));
+          for (std::size_t i : ground) {
+            sl.x.push_back(*pts[i].hb);
+            sl.y.push_back(pts[i].dCL_ddelta[fl]);
+            sm.x.push_back(*pts[i].hb);
+            sm.y.push_back(pts[i].dCM_ddelta[fl]);
+          }
+          pl.series.push_back(std::move(sl));
+          pm.series.push_back(std::move(sm));
+        }
+      f.panels.push_back(std::move(pl));
+      f.panels.push_back(std::move(pm));
+      f.notes.push_back("central differences of the result ([derivatives] flap_step_deg); flap n = [[flaps]] entry n");
+      for (const std::string& n : free_notes) f.notes.push_back(n);
+      set.files["control_derivatives.svg"] = render_svg(f);
+    }
+  }
+  return set;
+}
+
+std::vector<std::filesystem::path> write_plot_set(const PlotSet& set, const std::filesystem::path& dir) {
+  require_writable_directory(dir);
+  std::vector<std::filesystem::path> out;
+  for (const auto& [name, text] : set.files) {
+    write_file_atomic(dir / name, text);
+    out.push_back(dir / name);
+  }
+  return out;
+}
+
+}  // namespace vlmfig::plot

@@ -1,0 +1,116 @@
+// vlmfig trim CASE.toml --cl TARGET [--height-over-span H...] [--flap INDEX|trailing|leading]
+//                       [--format json|csv|table] [-o FILE] [--svg FILE] [--variant legacy|reference]
+//
+// Exit codes: 0 trimmed at every height; 2 bad input, unwritable output, or a
+// refusal (the flap cannot trim within its travel, alpha would leave the
+// range, or the wing would touch the ground); 1 numerical failure (no
+// convergence). No output file is written unless every height trims.
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "commands.hpp"
+#include "output.hpp"
+#include "vlmfig/io/toml_reader.hpp"
+#include "vlmfig/trim.hpp"
+
+namespace vlmfig::cli {
+namespace {
+
+struct TrimOptions {
+  std::string case_file, format = "json", output, svg, variant, flap;
+  double cl = 0.0;
+  double max_deflection = 60.0;
+  std::vector<std::string> heights;
+};
+
+std::optional<double> parse_height(const std::string& s) {
+  if (s == "free") return std::nullopt;
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(s, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != s.size() || !std::isfinite(v) || !(v > 0.0))
+    throw vlmfig::InputError("--height-over-span " + s + ": must be a number > 0 or \"free\" (free air)");
+  return v;
+}
+
+std::pair<CLI::App*, Runner> add_trim(CLI::App& app, const Context&) {
+  auto o = std::make_shared<TrimOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "trim", "alpha and flap deflection for CL = TARGET with CM = 0 about [reference] moment_x, per height");
+  cmd->footer(
+      "Newton on (alpha, delta) to |CL - TARGET| < 1e-6 and |CM| < 1e-6 (docs/tutorial.md, section 3). "
+      "lift_lost = CL(trim alpha, flap at 0) - TARGET. Exit codes: 0 trimmed at every height; 2 bad input, "
+      "unwritable output, or refused (flap travel exceeded, alpha outside (0, 45) deg, wing touches the ground); "
+      "1 no convergence. No file is written unless every height trims.");
+  cmd->add_option("case", o->case_file, "case file (TOML); its [flight] alpha_deg is not used")->required();
+  cmd->add_option("--cl", o->cl, "target lift coefficient CL (on the planform area)")->required();
+  cmd->add_option("--height-over-span", o->heights,
+                  "heights h/b (h at the root-chord trailing edge), or \"free\"; default: the case's "
+                  "[flight] height_over_span, free air if absent");
+  cmd->add_option("--flap", o->flap,
+                  "trim flap: index into [[flaps]] (0 = first) or \"trailing\"/\"leading\" if exactly one flap has "
+                  "that edge; default: the only flap. Its deflection_deg is not used; other flaps stay at their first "
+                  "deflection_deg");
+  cmd->add_option("--max-deflection", o->max_deflection, "flap travel, deg (|delta| <= this)")
+      ->check(CLI::Range(0.1, 89.0))
+      ->capture_default_str();
+  cmd->add_option("--format", o->format, "output format")
+      ->check(CLI::IsMember({"json", "csv", "table"}))
+      ->capture_default_str();
+  cmd->add_option("-o,--output", o->output, "output file (default: stdout); written atomically");
+  cmd->add_option("--svg", o->svg, "also write the trim schedule (alpha, delta vs h/b) as SVG to this file");
+  cmd->add_option("--variant", o->variant, "override [model] variant")->check(CLI::IsMember({"legacy", "reference"}));
+  return {cmd, [o] {
+            try {
+              vlmfig::Case c = vlmfig::io::read_case_file(o->case_file);
+              if (o->variant == "legacy") c.model = vlmfig::model_preset(vlmfig::Variant::legacy);
+              if (o->variant == "reference") c.model = vlmfig::model_preset(vlmfig::Variant::reference);
+              vlmfig::TrimRequest req;
+              req.target_CL = o->cl;
+              req.max_deflection_deg = o->max_deflection;
+              req.flap = vlmfig::select_flap(c, o->flap);
+              req.heights.clear();
+              if (!o->heights.empty()) {
+                for (const std::string& h : o->heights) req.heights.push_back(parse_height(h));
+              } else if (c.flight.height_over_span.empty()) {
+                req.heights.push_back(std::nullopt);
+              } else {
+                for (double h : c.flight.height_over_span) req.heights.push_back(h);
+              }
+              if (!std::isfinite(req.target_CL)) throw vlmfig::InputError("--cl: must be a finite number");
+              Output out(o->output);
+              std::unique_ptr<Output> svg;
+              if (!o->svg.empty()) svg = std::make_unique<Output>(o->svg);
+              const vlmfig::TrimResult r = vlmfig::trim(c, req);
+              const std::string text = o->format == "json"  ? vlmfig::write_trim_json(r)
+                                       : o->format == "csv" ? vlmfig::write_trim_csv(r)
+                                                            : vlmfig::write_trim_table(r);
+              const std::string plot = svg ? vlmfig::write_trim_svg(r) : std::string();
+              out.commit(text);
+              if (svg) svg->commit(plot);
+              return 0;
+            } catch (const vlmfig::InputError& e) {
+              std::cerr << "vlmfig trim: " << o->case_file << ": " << e.what() << "\n";
+              return 2;
+            } catch (const OutputError& e) {
+              std::cerr << "vlmfig trim: " << e.what() << "\n";
+              return 2;
+            } catch (const vlmfig::io::CaseError& e) {
+              std::cerr << "vlmfig trim: " << o->case_file << ": " << e.what() << "\n";
+              return 2;
+            } catch (const std::exception& e) {
+              std::cerr << "vlmfig trim: " << e.what() << "\n";
+              return 1;
+            }
+          }};
+}
+VLMFIG_REGISTER_COMMAND(40, add_trim);
+
+}  // namespace
+}  // namespace vlmfig::cli

@@ -1,0 +1,404 @@
+// trim.cpp - Newton trim on (alpha, delta); JSON/CSV/table/SVG writers.
+#include "vlmfig/trim.hpp"
+
+#include "vlmfig/plot/svg.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+namespace vlmfig {
+namespace {
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+std::string num(double v) { return fmt("%.17g", v); }
+std::string height_text(const std::optional<double>& h) { return h ? "at h/b = " + fmt("%g", *h) : "in free air"; }
+const char* edge_name(FlapEdge e) { return e == FlapEdge::trailing ? "trailing" : "leading"; }
+
+struct Eval {
+  bool ok = false;
+  Loads loads;
+  std::string why;  // the InputError message when !ok (ground contact)
+};
+
+class Trimmer {
+ public:
+  Trimmer(const Case& c, const TrimRequest& r, std::optional<double> h) : c_(c), r_(r), h_(h) {
+    base_.alpha_deg = 0.0;
+    base_.height_over_span = h;
+    for (const Flap& f : c.flaps) base_.flap_deflections_deg.push_back(f.deflection_deg.empty() ? 0.0 : f.deflection_deg.front());
+  }
+
+  Eval eval(double alpha, double delta) {
+    OperatingPoint op = base_;
+    op.alpha_deg = alpha;
+    op.flap_deflections_deg[r_.flap] = delta;
+    ++solves_;
+    Eval e;
+    try {
+      e.loads = solve_point(c_, op).loads;
+      e.ok = true;
+    } catch (const InputError& err) {  // the wing touches the ground there
+      e.why = err.what();
+    }
+    return e;
+  }
+
+  TrimPoint run() {
+    const double a_lo = r_.alpha_min_deg + kAlphaMargin, a_hi = r_.alpha_max_deg - kAlphaMargin;
+    const double d_max = r_.max_deflection_deg;
+    const std::string where = "CL = " + fmt("%g", r_.target_CL) + " " + height_text(h_);
+    const std::string flap = "flap " + std::to_string(r_.flap) + " (" + edge_name(c_.flaps[r_.flap].edge) + " edge)";
+
+    // Start at alpha = 10 deg (or lower if the wing touches the ground there), delta = 0.
+    double a = std::clamp(10.0, a_lo, a_hi), d = 0.0;
+    Eval e = eval(a, d);
+    while (!e.ok && a > 0.5) {
+      a = std::max(a_lo, a / 2.0);
+      e = eval(a, d);
+    }
+    if (!e.ok) throw TrimRefused("cannot trim " + where + ": the wing touches the ground even at alpha = " + fmt("%g", a) + " deg (" + e.why + ")");
+
+    TrimPoint tp;
+    tp.height_over_span = h_;
+    int ground_limited = 0;  // consecutive iterations whose full step hit the ground
+    // Finite-difference step; widened (x10, up to kMaxStepDeg) when no step
+    // along the Newton direction reduces the residual: a relaxed wake whose
+    // pass count changes with alpha makes CL and CM jump by small amounts,
+    // and a wider difference sees the trend through the jumps.
+    double fd_step = r_.step_deg;
+    for (int it = 0;; ++it) {
+      const double f0 = e.loads.CL - r_.target_CL, f1 = e.loads.CM;
+      if (std::getenv("VLMFIG_TRIM_TRACE"))
+        std::fprintf(stderr, "trim %d: alpha %.6f delta %.6f dCL %.3e CM %.3e\n", it, a, d, f0, f1);
+      if (std::abs(f0) < r_.cl_tolerance && std::abs(f1) < r_.cm_tolerance) {
+        tp.converged = true;
+        tp.iterations = it;
+        break;
+      }
+      if (it == r_.max_iterations)
+        throw AnalysisError("trim of " + where + " did not converge in " + std::to_string(it) +
+                            " Newton iterations (|CL - target| = " + fmt("%.3g", std::abs(f0)) + ", |CM| = " +
+                            fmt("%.3g", std::abs(f1)) + ")");
+      // Forward differences (backward where the forward point is out of range or on the ground).
+      double J[2][2];
+      for (int v = 0; v < 2; ++v) {
+        double h = fd_step;
+        const double x = v == 0 ? a : d, hi = v == 0 ? a_hi : d_max;
+        if (x + h > hi) h = -h;
+        Eval p = v == 0 ? eval(a + h, d) : eval(a, d + h);
+        if (!p.ok) {
+          h = -h;
+          p = v == 0 ? eval(a + h, d) : eval(a, d + h);
+        }
+        if (!p.ok) throw TrimRefused("cannot trim " + where + ": the wing touches the ground next to alpha = " + fmt("%.4g", a) + " deg, delta = " + fmt("%.4g", d) + " deg (" + p.why + ")");
+        J[0][v] = (p.loads.CL - e.loads.CL) / h;
+        J[1][v] = (p.loads.CM - e.loads.CM) / h;
+      }
+      const double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
+      const double scale = std::abs(J[0][0] * J[1][1]) + std::abs(J[0][1] * J[1][0]);
+      // det small against its terms: the flap moves CL and CM in the ratio alpha does.
+      if (!(std::abs(det) > 1e-12 * scale) || !std::isfinite(det))
+        throw AnalysisError("trim of " + where + ": singular Jacobian at alpha = " + fmt("%.4g", a) +
+                            " deg, delta = " + fmt("%.4g", d) + " deg (" + flap + " changes CL and CM like alpha does)");
+      const double da = -(J[1][1] * f0 - J[0][1] * f1) / det;
+      const double dd = -(-J[1][0] * f0 + J[0][0] * f1) / det;
+      // Linear estimate of the solution: refuse if it is out of range from a point already on the bound.
+      const double a_est = a + da, d_est = d + dd;
+      const auto on = [](double x, double b) { return std::abs(x - b) < 1e-12 * std::max(1.0, std::abs(b)); };
+      if ((d_est > d_max && on(d, d_max)) || (d_est < -d_max && on(d, -d_max)))
+        throw TrimRefused("cannot trim " + where + ": " + flap + " would need delta = " + fmt("%.3g", d_est) +
+                          " deg (linear estimate at alpha = " + fmt("%.2f", a) + " deg), beyond its travel of +-" +
+                          fmt("%g", d_max) + " deg");
+      if ((a_est > a_hi && on(a, a_hi)) || (a_est < a_lo && on(a, a_lo)))
+        throw TrimRefused("cannot trim " + where + ": alpha would be " + fmt("%.3g", a_est) +
+                          " deg (linear estimate at delta = " + fmt("%.2f", d) + " deg), outside (" +
+                          fmt("%g", r_.alpha_min_deg) + ", " + fmt("%g", r_.alpha_max_deg) + ") deg");
+      // Limited step, clamped into the box; backtracking (halving) while the
+      // wing would touch the ground or the residual phi = dCL^2 + CM^2 does
+      // not decrease (Armijo, Newton direction: dphi/dt = -2 phi).
+      const double lim = std::max({1.0, std::abs(da) / r_.max_step_deg, std::abs(dd) / r_.max_step_deg});
+      const double phi = f0 * f0 + f1 * f1;
+      double t = 1.0 / lim;
+      Eval next;
+      std::string touch;
+      bool ground_hit = false, accepted = false;
+      double na = a, nd = d;
+      for (int k = 0; k < kBacktracks; ++k, t /= 2.0) {
+        na = std::clamp(a + t * da, a_lo, a_hi);
+        nd = std::clamp(d + t * dd, -d_max, d_max);
+        next = eval(na, nd);
+        if (!next.ok) {
+          touch = next.why;
+          ground_hit = true;
+          continue;
+        }
+        const double g0 = next.loads.CL - r_.target_CL, g1 = next.loads.CM;
+        if (g0 * g0 + g1 * g1 <= (1.0 - 1e-4 * t) * phi) {
+          accepted = true;
+          break;
+        }
+      }
+      if (!accepted && ground_hit && !next.ok)
+        throw TrimRefused("cannot trim " + where + ": the wing would touch the ground (" + touch + ")");
+      if (!accepted && fd_step * 10.0 <= kMaxStepDeg * (1.0 + 1e-12)) {
+        fd_step *= 10.0;  // same point, wider Jacobian
+        continue;
+      }
+      if (!accepted)
+        throw AnalysisError("trim of " + where + " stalled at alpha = " + fmt("%.3f", a) + " deg, delta = " +
+                            fmt("%.3f", d) + " deg with CL = " + fmt("%.4f", e.loads.CL) + ", CM = " +
+                            fmt("%.2e", e.loads.CM) + " (no step reduces the residual: the target may be beyond the "
+                            "trimmed CL this flap reaches at this height, or CL and CM jump with the relaxed wake's "
+                            "pass count; a flat wake or a larger [wake] max_iterations may help)");
+      ground_limited = ground_hit ? ground_limited + 1 : 0;
+      if (ground_limited >= kGroundPatience)
+        throw TrimRefused("cannot trim " + where + ": the wing would touch the ground before reaching the trim point (at alpha = " +
+                          fmt("%.2f", na) + " deg, delta = " + fmt("%.2f", nd) + " deg: " + touch + ")");
+      a = na;
+      d = nd;
+      e = next;
+    }
+    tp.alpha_deg = a;
+    tp.deflection_deg = d;
+    tp.CL = e.loads.CL;
+    tp.CM = e.loads.CM;
+    tp.CL_potential = e.loads.CL_potential;
+    tp.CL_vortex = e.loads.CL_vortex;
+    const Eval u = eval(a, 0.0);
+    if (u.ok) {
+      tp.CL_untrimmed = u.loads.CL;
+      tp.CM_untrimmed = u.loads.CM;
+      tp.lift_lost = u.loads.CL - r_.target_CL;
+    } else {
+      tp.untrimmed_touches_ground = true;
+    }
+    tp.solves = solves_;
+    return tp;
+  }
+
+ private:
+  static constexpr double kAlphaMargin = 1e-3;  // deg: the alpha interval is open
+  static constexpr int kGroundPatience = 6;
+  static constexpr double kMaxStepDeg = 1.0;  // widest finite-difference step
+  static constexpr int kBacktracks = 12;  // smallest step 2^-11 of the Newton step
+  const Case& c_;
+  const TrimRequest& r_;
+  std::optional<double> h_;
+  OperatingPoint base_;
+  int solves_ = 0;
+};
+
+}  // namespace
+
+std::size_t select_flap(const Case& c, const std::string& spec) {
+  if (c.flaps.empty()) throw InputError("--flap: the case has no [[flaps]]; trim needs a flap");
+  if (spec.empty()) {
+    if (c.flaps.size() == 1) return 0;
+    throw InputError("--flap: the case has " + std::to_string(c.flaps.size()) +
+                     " flaps; name one by index (0 to " + std::to_string(c.flaps.size() - 1) + ") or by edge");
+  }
+  if (spec == "trailing" || spec == "leading") {
+    const FlapEdge want = spec == "trailing" ? FlapEdge::trailing : FlapEdge::leading;
+    std::size_t found = c.flaps.size(), n = 0;
+    for (std::size_t i = 0; i < c.flaps.size(); ++i)
+      if (c.flaps[i].edge == want) {
+        found = i;
+        ++n;
+      }
+    if (n != 1)
+      throw InputError("--flap " + spec + ": " + std::to_string(n) + " flaps have edge = \"" + spec +
+                       "\"; the edge names a flap only if exactly one has it (use an index)");
+    return found;
+  }
+  const bool digits = std::all_of(spec.begin(), spec.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
+  if (!digits || spec.size() > 6)
+    throw InputError("--flap " + spec + ": must be a flap index (0, 1, ...) or \"trailing\" or \"leading\"");
+  const std::size_t i = std::stoul(spec);
+  if (i >= c.flaps.size())
+    throw InputError("--flap " + spec + ": index out of range (the case has " + std::to_string(c.flaps.size()) +
+                     " flaps, 0 to " + std::to_string(c.flaps.size() - 1) + ")");
+  return i;
+}
+
+TrimPoint trim_point(const Case& c, const TrimRequest& req, std::optional<double> h) {
+  if (req.flap >= c.flaps.size()) throw InputError("trim: flap index " + std::to_string(req.flap) + " out of range");
+  if (!std::isfinite(req.target_CL)) throw InputError("--cl: must be a finite number");
+  if (h && !(*h > 0.0 && std::isfinite(*h)))
+    throw InputError("--height-over-span " + fmt("%g", *h) + ": must be > 0 (or \"free\")");
+  if (!(req.max_deflection_deg > 0.0) || !(req.alpha_max_deg - req.alpha_min_deg > 0.01))
+    throw InputError("trim: empty deflection or alpha range");
+  Trimmer t(c, req, h);
+  return t.run();
+}
+
+TrimResult trim(const Case& c, const TrimRequest& req) {
+  TrimResult r;
+  r.variant = c.model.variant;
+  r.title = c.title;
+  r.target_CL = req.target_CL;
+  r.flap = req.flap;
+  r.edge = req.flap < c.flaps.size() ? c.flaps[req.flap].edge : FlapEdge::trailing;
+  r.moment_x = c.reference.moment_x;
+  r.reference_chord = c.reference.chord.value_or(c.planform.root_chord);
+  r.cl_tolerance = req.cl_tolerance;
+  r.cm_tolerance = req.cm_tolerance;
+  for (const auto& h : req.heights) r.points.push_back(trim_point(c, req, h));
+  return r;
+}
+
+namespace {
+void require_finite(const nlohmann::json& j, const std::string& path) {
+  if (j.is_number_float() && !std::isfinite(j.get<double>()))
+    throw std::runtime_error("non-finite value in the trim result at " + path + "; no output written");
+  if (j.is_object())
+    for (auto it = j.begin(); it != j.end(); ++it) require_finite(*it, path + "." + it.key());
+  if (j.is_array())
+    for (std::size_t i = 0; i < j.size(); ++i) require_finite(j[i], path + "[" + std::to_string(i) + "]");
+}
+
+nlohmann::json trim_to_json(const TrimResult& r) {
+  using nlohmann::json;
+  json j;
+  j["schema"] = kTrimSchema;
+  j["title"] = r.title;
+  j["variant"] = std::string(to_string(r.variant));
+  j["target_CL"] = r.target_CL;
+  j["flap"] = {{"index", r.flap}, {"edge", edge_name(r.edge)}};
+  j["reference"] = {{"moment_x", r.moment_x},
+                    {"chord", r.reference_chord},
+                    {"axes", "body: x aft from apex along root chord, z up; CM positive nose-up"}};
+  j["tolerance"] = {{"CL", r.cl_tolerance}, {"CM", r.cm_tolerance}};
+  j["lift_lost_definition"] = "CL at alpha_deg with the trim flap at 0 deg, minus target_CL";
+  json pts = json::array();
+  for (const TrimPoint& p : r.points) {
+    json o;
+    o["height_over_span"] = p.height_over_span ? json(*p.height_over_span) : json(nullptr);
+    o["alpha_deg"] = p.alpha_deg;
+    o["deflection_deg"] = p.deflection_deg;
+    o["CL"] = p.CL;
+    o["CM"] = p.CM;
+    o["CL_potential"] = p.CL_potential;
+    o["CL_vortex"] = p.CL_vortex;
+    o["CL_untrimmed"] = p.untrimmed_touches_ground ? json(nullptr) : json(p.CL_untrimmed);
+    o["CM_untrimmed"] = p.untrimmed_touches_ground ? json(nullptr) : json(p.CM_untrimmed);
+    o["lift_lost"] = p.untrimmed_touches_ground ? json(nullptr) : json(p.lift_lost);
+    o["iterations"] = p.iterations;
+    o["solves"] = p.solves;
+    o["converged"] = p.converged;
+    pts.push_back(o);
+  }
+  j["points"] = pts;
+  require_finite(j, "trim");
+  return j;
+}
+}  // namespace
+
+std::string write_trim_json(const TrimResult& r) { return trim_to_json(r).dump(2) + "\n"; }
+
+std::string write_trim_csv(const TrimResult& r) {
+  trim_to_json(r);  // finiteness check
+  std::ostringstream os;
+  os << "height_over_span,alpha_deg,deflection_deg,CL,CM,CL_potential,CL_vortex,CL_untrimmed,CM_untrimmed,lift_lost,"
+        "iterations,solves,converged\n";
+  for (const TrimPoint& p : r.points) {
+    const bool u = !p.untrimmed_touches_ground;
+    os << (p.height_over_span ? num(*p.height_over_span) : "") << "," << num(p.alpha_deg) << ","
+       << num(p.deflection_deg) << "," << num(p.CL) << "," << num(p.CM) << "," << num(p.CL_potential) << ","
+       << num(p.CL_vortex) << "," << (u ? num(p.CL_untrimmed) : "") << "," << (u ? num(p.CM_untrimmed) : "") << ","
+       << (u ? num(p.lift_lost) : "") << "," << p.iterations << "," << p.solves << ","
+       << (p.converged ? "true" : "false") << "\n";
+  }
+  return os.str();
+}
+
+std::string write_trim_table(const TrimResult& r) {
+  trim_to_json(r);
+  std::ostringstream os;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "vlmfig trim (%s): CL = %.4f, CM = 0 about x = %.4f (ref. chord %.4f), flap %zu (%s edge)\n",
+                std::string(to_string(r.variant)).c_str(), r.target_CL, r.moment_x, r.reference_chord, r.flap,
+                edge_name(r.edge));
+  os << buf;
+  std::snprintf(buf, sizeof buf, "%8s %9s %9s %9s %10s %9s %9s %9s %9s %5s\n", "h/b", "alpha", "delta", "CL", "CM",
+                "CL_p", "CL_v", "CL(d=0)", "lift_lost", "iter");
+  os << buf;
+  for (const TrimPoint& p : r.points) {
+    const std::string hb = p.height_over_span ? fmt("%.4f", *p.height_over_span) : "free";
+    const std::string u = p.untrimmed_touches_ground ? "ground" : fmt("%9.4f", p.CL_untrimmed);
+    const std::string l = p.untrimmed_touches_ground ? "-" : fmt("%9.4f", p.lift_lost);
+    // CM is printed to 1e-7 so that a residual below the 1e-6 tolerance shows as 0.
+    std::snprintf(buf, sizeof buf, "%8s %9.4f %9.4f %9.4f %10.7f %9.4f %9.4f %9s %9s %5d\n", hb.c_str(), p.alpha_deg,
+                  p.deflection_deg, p.CL, p.CM + 0.0, p.CL_potential, p.CL_vortex, u.c_str(), l.c_str(), p.iterations);
+    os << buf;
+  }
+  return os.str();
+}
+
+std::string write_trim_svg(const TrimResult& r) {
+  trim_to_json(r);  // finiteness check
+  std::vector<const TrimPoint*> ge;  // in ground effect, by height
+  const TrimPoint* free = nullptr;
+  double xhi = 0.0;
+  for (const TrimPoint& p : r.points) {
+    if (p.height_over_span) {
+      ge.push_back(&p);
+      xhi = std::max(xhi, *p.height_over_span);
+    } else if (!free) {
+      free = &p;
+    }
+  }
+  std::sort(ge.begin(), ge.end(),
+            [](const TrimPoint* a, const TrimPoint* b) { return *a->height_over_span < *b->height_over_span; });
+  const double xmax = plot::nice_axis(0.0, xhi > 0.0 ? xhi : 1.0).hi;
+  plot::Panel panel;
+  panel.id = "trim";
+  panel.title = "CL = " + fmt("%.3f", r.target_CL) + ", CM = 0 about x = " + fmt("%.4f", r.moment_x) + ", flap " +
+                std::to_string(r.flap) + " (" + edge_name(r.edge) + " edge)";
+  panel.x_label = "h/b";
+  panel.y_label = "angle (deg)";
+  panel.x_range = std::make_pair(0.0, xmax);
+  const char* ids[2] = {"alpha", "delta"};
+  const char* labels[2] = {"alpha", "flap deflection"};
+  for (int s = 0; s < 2; ++s) {
+    const auto val = [s](const TrimPoint& p) { return s == 0 ? p.alpha_deg : p.deflection_deg; };
+    if (!ge.empty()) {
+      plot::Series ser;
+      ser.id = ids[s];
+      ser.label = labels[s];
+      ser.color = s;
+      for (const TrimPoint* p : ge) {
+        ser.x.push_back(*p->height_over_span);
+        ser.y.push_back(val(*p));
+      }
+      panel.series.push_back(ser);
+    }
+    if (free) {
+      plot::Series ser;
+      ser.id = std::string(ids[s]) + "_free_air";
+      ser.label = std::string(labels[s]) + ", free air";
+      ser.color = s;
+      ser.style = plot::Style::line;
+      ser.dashed = true;
+      ser.x = {0.0, xmax};
+      ser.y = {val(*free), val(*free)};
+      panel.series.push_back(ser);
+    }
+  }
+  plot::Figure fig;
+  fig.title = "Trim schedule" + (r.title.empty() ? std::string() : ": " + r.title) + " (" +
+              std::string(to_string(r.variant)) + ")";
+  fig.panels.push_back(panel);
+  fig.notes.push_back("h/b at the root-chord trailing edge; delta positive trailing edge down; dashed: free air");
+  return plot::render_svg(fig);
+}
+
+}  // namespace vlmfig

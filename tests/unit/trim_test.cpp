@@ -1,0 +1,270 @@
+// vlmfig::trim and `vlmfig trim`: the trimmed (alpha, delta) re-solved
+// through analyze() and through `vlmfig run` give CL = target and CM = 0;
+// refusals name their reason and exit with 2.
+#include "vlmfig/trim.hpp"
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <sys/wait.h>
+#include <vector>
+
+#include "test_util.hpp"
+#include "vlmfig/io/toml_reader.hpp"
+
+namespace {
+
+// 70 deg delta with the part-span trailing-edge elevon of
+// examples/flap_derivatives.toml; moment reference at x = 0.62 c0 (ahead of
+// the centroid 2/3 c0), flat wake.
+std::string elevon_case(double moment_x, const std::string& wake = "flat", double alpha = 10.0,
+                        double delta = 0.0, const std::string& height = "") {
+  std::ostringstream s;
+  s.precision(17);
+  s << "title = \"trim test\"\n[planform]\nleading_edge_sweep_deg = 70.0\n[lattice]\nchordwise = 6\nspanwise = 6\n"
+    << "[wake]\nmodel = \"" << wake << "\"\n[flight]\nalpha_deg = " << alpha << "\n"
+    << (height.empty() ? "" : "height_over_span = " + height + "\n") << "[reference]\nmoment_x = " << moment_x
+    << "\n[[flaps]]\nedge = \"trailing\"\nhinge = [[0.85, 0.05], [0.85, 0.28]]\ndeflection_deg = " << delta << "\n";
+  return s.str();
+}
+
+struct CliRun {
+  int status;
+  std::string out;
+};
+CliRun run_cli(const std::string& args) {
+  const std::string cmd = std::string(VLMFIG_CLI) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int st = p ? pclose(p) : -1;
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+}
+std::filesystem::path temp_file(const std::string& name, const std::string& text) {
+  const auto p = std::filesystem::temp_directory_path() / ("vlmfig_trim_test_" + name);
+  std::ofstream(p) << text;
+  return p;
+}
+
+// The solver's own tolerance plus the re-solve: analyze() repeats the same
+// arithmetic as the trim's last solve, so the residuals are those of the
+// Newton stop test (1e-6) to rounding.
+constexpr double kCLTol = 1e-6;
+constexpr double kCMTol = 1e-6;
+
+}  // namespace
+
+TEST(Trim, ResolvedThroughAnalyzeGivesTargetAndZeroMoment) {
+  const vlmfig::Case c = vlmfig::io::parse_case(elevon_case(0.62));
+  vlmfig::TrimRequest req;
+  req.target_CL = 0.5;
+  req.heights = {0.2, 0.5, std::nullopt};
+  const vlmfig::TrimResult r = vlmfig::trim(c, req);
+  ASSERT_EQ(r.points.size(), 3u);
+  for (const vlmfig::TrimPoint& p : r.points) {
+    ASSERT_TRUE(p.converged);
+    vlmfig::Case check = c;  // a plain analysis of the trimmed point
+    check.flight.alpha_deg = {p.alpha_deg};
+    check.flight.height_over_span.clear();
+    if (p.height_over_span) check.flight.height_over_span = {*p.height_over_span};
+    check.flaps[0].deflection_deg = {p.deflection_deg};
+    const vlmfig::Result a = vlmfig::analyze(check);
+    ASSERT_EQ(a.points.size(), 1u);
+    EXPECT_LT(std::abs(a.points[0].loads.CL - 0.5), kCLTol);
+    EXPECT_LT(std::abs(a.points[0].loads.CM), kCMTol);
+    // Lift lost: the same alpha with the flap at 0, from analyze.
+    check.flaps[0].deflection_deg = {0.0};
+    const vlmfig::Result u = vlmfig::analyze(check);
+    EXPECT_NEAR(p.lift_lost, u.points[0].loads.CL - 0.5, 1e-12);  // same solve, rounding only
+    // A TE-down flap adds lift (dCL/ddelta > 0): the sign of the lift lost is
+    // opposite to the sign of the deflection.
+    EXPECT_LT(p.lift_lost * p.deflection_deg, 0.0);
+    EXPECT_GT(p.alpha_deg, 0.0);
+    EXPECT_LT(p.alpha_deg, 45.0);
+    EXPECT_LE(p.iterations, 10);  // Newton from (10 deg, 0): a few iterations on a near-linear problem
+  }
+  // Ground effect raises the lift curve slope: less alpha is needed near the ground.
+  EXPECT_LT(r.points[0].alpha_deg, r.points[1].alpha_deg);
+  EXPECT_LT(r.points[1].alpha_deg, r.points[2].alpha_deg);
+}
+
+TEST(Trim, ReferencePointAheadOfCentroidNeedsTrailingEdgeUp) {
+  // Moment reference well ahead of the lift centre: the wing pitches nose
+  // down at delta = 0, so the TE elevon must go up (delta < 0) and costs lift.
+  const vlmfig::Case c = vlmfig::io::parse_case(elevon_case(0.58));
+  vlmfig::TrimRequest req;
+  req.target_CL = 0.5;
+  req.heights = {0.5};
+  const vlmfig::TrimPoint p = vlmfig::trim(c, req).points.at(0);
+  EXPECT_LT(p.deflection_deg, 0.0);
+  EXPECT_GT(p.lift_lost, 0.0);
+  EXPECT_LT(p.CM_untrimmed, 0.0);  // nose-down untrimmed, as argued above
+}
+
+TEST(Trim, RelaxedWakeConverges) {
+  const vlmfig::Case c = vlmfig::io::parse_case(elevon_case(0.62, "relaxed"));
+  vlmfig::TrimRequest req;
+  req.target_CL = 0.5;
+  req.heights = {0.2};
+  const vlmfig::TrimPoint p = vlmfig::trim(c, req).points.at(0);
+  ASSERT_TRUE(p.converged);
+  vlmfig::Case check = c;
+  check.flight.alpha_deg = {p.alpha_deg};
+  check.flight.height_over_span = {0.2};
+  check.flaps[0].deflection_deg = {p.deflection_deg};
+  const vlmfig::Result a = vlmfig::analyze(check);
+  EXPECT_LT(std::abs(a.points[0].loads.CL - 0.5), kCLTol);
+  EXPECT_LT(std::abs(a.points[0].loads.CM), kCMTol);
+}
+
+TEST(Trim, RefusesBeyondTravelAndAlphaRange) {
+  const vlmfig::Case c = vlmfig::io::parse_case(elevon_case(0.62));
+  vlmfig::TrimRequest req;
+  req.target_CL = 0.5;
+  req.heights = {std::nullopt};
+  req.max_deflection_deg = 2.0;  // free-air trim needs about +3.3 deg (first test's case)
+  try {
+    vlmfig::trim(c, req);
+    ADD_FAILURE() << "no refusal";
+  } catch (const vlmfig::TrimRefused& e) {
+    EXPECT_NE(std::string(e.what()).find("beyond its travel of +-2 deg"), std::string::npos) << e.what();
+  }
+  req.max_deflection_deg = 60.0;
+  req.target_CL = -0.3;  // a negative CL needs alpha < 0
+  try {
+    vlmfig::trim(c, req);
+    ADD_FAILURE() << "no refusal";
+  } catch (const vlmfig::TrimRefused& e) {
+    EXPECT_NE(std::string(e.what()).find("outside (0, 45) deg"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Trim, RefusesWhenTheWingWouldTouchTheGround) {
+  // Trailing edge swept 20 deg aft: the tip trailing edge is 0.13 c0 behind
+  // the root trailing edge (where h is measured) and drops 0.13 sin(alpha);
+  // at h/b = 0.05 (h = 0.036 c0) alpha above ~16 deg touches, and CL = 0.8
+  // trimmed needs more.
+  std::string text = elevon_case(0.62);
+  text.replace(text.find("leading_edge_sweep_deg = 70.0"), 29,
+               "leading_edge_sweep_deg = 70.0\ntrailing_edge_sweep_deg = 20.0");
+  const vlmfig::Case c = vlmfig::io::parse_case(text);
+  vlmfig::TrimRequest req;
+  req.target_CL = 0.8;
+  req.heights = {0.05};
+  try {
+    vlmfig::trim(c, req);
+    ADD_FAILURE() << "no refusal";
+  } catch (const vlmfig::TrimRefused& e) {
+    EXPECT_NE(std::string(e.what()).find("touch the ground"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Trim, UnreachableTrimmedLiftIsANumericalFailureNotARefusal) {
+  // Same arrow wing at h/b = 0.05: on a grid of `vlmfig run` (alpha 2-12
+  // deg by 2, delta -30-0 deg by 10) the CM = 0 line reaches CL of about
+  // 0.5 at alpha 12 deg (a trim of 0.5 exists: alpha 12.4, delta -12.4);
+  // for CL = 0.6 Newton stalls near alpha 14.6 deg, CM -2e-3, with a
+  // residual no step reduces, short of the alpha (about 15.9 deg) where the
+  // wing touches the ground. No bound is violated, so it is a numerical
+  // failure (exit 1), not a refusal (exit 2). (With the reference ground
+  // force of QUIRKS.md Q20 the reachable CL grew: the target was 0.5 before.)
+  std::string text = elevon_case(0.62);
+  text.replace(text.find("leading_edge_sweep_deg = 70.0"), 29,
+               "leading_edge_sweep_deg = 70.0\ntrailing_edge_sweep_deg = 20.0");
+  const vlmfig::Case c = vlmfig::io::parse_case(text);
+  vlmfig::TrimRequest req;
+  req.target_CL = 0.6;
+  req.heights = {0.05};
+  try {
+    vlmfig::trim(c, req);
+    ADD_FAILURE() << "no error";
+  } catch (const vlmfig::InputError& e) {
+    ADD_FAILURE() << "refused: " << e.what();
+  } catch (const vlmfig::AnalysisError& e) {
+    EXPECT_NE(std::string(e.what()).find("stalled"), std::string::npos) << e.what();
+  }
+  req.target_CL = 0.3;  // within reach: trims
+  const vlmfig::TrimPoint p = vlmfig::trim(c, req).points.at(0);
+  EXPECT_TRUE(p.converged);
+  EXPECT_LT(std::abs(p.CL - 0.3), kCLTol);
+  EXPECT_LT(std::abs(p.CM), kCMTol);
+}
+
+TEST(Trim, SelectFlap) {
+  vlmfig::Case c = vlmfig::io::parse_case(elevon_case(0.62));
+  EXPECT_EQ(vlmfig::select_flap(c, ""), 0u);
+  EXPECT_EQ(vlmfig::select_flap(c, "0"), 0u);
+  EXPECT_EQ(vlmfig::select_flap(c, "trailing"), 0u);
+  EXPECT_THROW(vlmfig::select_flap(c, "1"), vlmfig::InputError);
+  EXPECT_THROW(vlmfig::select_flap(c, "leading"), vlmfig::InputError);
+  EXPECT_THROW(vlmfig::select_flap(c, "elevon"), vlmfig::InputError);
+  c.flaps.clear();
+  EXPECT_THROW(vlmfig::select_flap(c, ""), vlmfig::InputError);
+}
+
+TEST(TrimCli, TrimmedPointReRunThroughVlmfigRun) {
+  const auto case_file = temp_file("elevon.toml", elevon_case(0.62));
+  const auto out = std::filesystem::temp_directory_path() / "vlmfig_trim_test_out.json";
+  const auto svg = std::filesystem::temp_directory_path() / "vlmfig_trim_test_out.svg";
+  const CliRun r = run_cli("trim " + case_file.string() + " --cl 0.5 --height-over-span 0.2 0.5 free --flap 0 -o " +
+                           out.string() + " --svg " + svg.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::ifstream f(out);
+  const nlohmann::json j = nlohmann::json::parse(f);
+  EXPECT_EQ(j.at("schema"), "vlmfig-trim/1");
+  ASSERT_EQ(j.at("points").size(), 3u);
+  EXPECT_TRUE(j["points"][2]["height_over_span"].is_null());
+  for (const auto& p : j.at("points")) {
+    EXPECT_TRUE(p.at("converged").get<bool>());
+    const std::string h = p["height_over_span"].is_null() ? "" : std::to_string(p["height_over_span"].get<double>());
+    // JSON numbers are written round-trip (17 digits), and so is the case file.
+    const auto check = temp_file("check.toml", elevon_case(0.62, "flat", p["alpha_deg"].get<double>(),
+                                                           p["deflection_deg"].get<double>(), h));
+    const CliRun run = run_cli("run " + check.string() + " --format json");
+    ASSERT_EQ(run.status, 0) << run.out;
+    const nlohmann::json rj = nlohmann::json::parse(run.out);
+    EXPECT_LT(std::abs(rj["points"][0]["CL"].get<double>() - 0.5), kCLTol);
+    EXPECT_LT(std::abs(rj["points"][0]["CM"].get<double>()), kCMTol);
+  }
+  std::ifstream sv(svg);
+  const std::string s((std::istreambuf_iterator<char>(sv)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(s.find("nan"), std::string::npos);
+  // The plotted schedule is the JSON's: series "delta" holds the in-ground
+  // deflections by height (0.2, 0.5), "delta_free_air" the free-air one.
+  const auto data_y = [&s](const std::string& id) {
+    const std::size_t g = s.find("<g id=\"series-trim-" + id + "\"");
+    EXPECT_NE(g, std::string::npos) << id;
+    const std::size_t b = s.find("data-y=\"", g) + 8;
+    std::istringstream in(s.substr(b, s.find('"', b) - b));
+    std::vector<double> v;
+    for (double x; in >> x;) v.push_back(x);
+    return v;
+  };
+  const std::vector<double> d = data_y("delta"), df = data_y("delta_free_air");
+  ASSERT_EQ(d.size(), 2u);
+  ASSERT_EQ(df.size(), 2u);
+  // SVG data attributes carry 12 significant digits (plot/svg.hpp).
+  EXPECT_NEAR(d[0], j["points"][0]["deflection_deg"].get<double>(), 1e-9);
+  EXPECT_NEAR(d[1], j["points"][1]["deflection_deg"].get<double>(), 1e-9);
+  EXPECT_NEAR(df[0], j["points"][2]["deflection_deg"].get<double>(), 1e-9);
+}
+
+TEST(TrimCli, RefusalExitsTwoWithReasonAndNoFile) {
+  const auto case_file = temp_file("elevon2.toml", elevon_case(0.62));
+  const auto out = std::filesystem::temp_directory_path() / "vlmfig_trim_test_refused.json";
+  std::filesystem::remove(out);
+  const CliRun r = run_cli("trim " + case_file.string() + " --cl 0.5 --max-deflection 2 -o " + out.string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("beyond its travel"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  const CliRun bad = run_cli("trim " + case_file.string() + " --cl 0.5 --height-over-span -1");
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_NE(bad.out.find("--height-over-span -1: must be a number > 0"), std::string::npos) << bad.out;
+  const CliRun flap = run_cli("trim " + case_file.string() + " --cl 0.5 --flap 3");
+  EXPECT_EQ(flap.status, 2) << flap.out;
+  EXPECT_NE(flap.out.find("--flap 3: index out of range"), std::string::npos) << flap.out;
+}

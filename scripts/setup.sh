@@ -8,6 +8,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
   clang libclang-rt-14-dev
+  pybind11-dev python3-dev python3-numpy
 )
 missing=()
 for p in "${packages[@]}"; do

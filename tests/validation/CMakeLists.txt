@@ -1,11 +1,13 @@
 # Validation harness (issue 5, label validation): data-set discovery and
 # rules, paper-claim verdicts (port vs legacy variant agreement), and the
-# staleness check of reports/accuracy.md.
+# staleness check of reports/accuracy.md; accuracy_test.cpp: per data set and
+# engine, the RMS verdicts and that every point outside its tolerance is
+# explained and listed in the report.
 set(_w -Wall -Wextra -Wpedantic)
 if(VLMFIG_WERROR)
   list(APPEND _w -Werror)
 endif()
-add_executable(validation_test validation_test.cpp)
+add_executable(validation_test validation_test.cpp accuracy_test.cpp)
 target_link_libraries(validation_test PRIVATE vlmfig::vlmfig GTest::gtest_main)
 target_compile_options(validation_test PRIVATE ${_w})
 target_compile_definitions(validation_test PRIVATE

@@ -10,8 +10,9 @@
 //    reported, not asserted either way, except C3-20, whose miss is explained
 //    by RESTORATION.md A-1 and must stay explained;
 //  - reports/accuracy.md and its plots equal what `vlmfig report` writes now.
-// Agreement with experiments is reported in reports/accuracy.md, not
-// asserted: the legacy variant is the 1990 numerics, quirks included.
+// Agreement with each data set, per engine, is asserted in accuracy_test.cpp
+// (RMS against the suction-analogy baseline, every miss explained and
+// listed in the report).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <numbers>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -110,6 +112,125 @@ std::string svg_plot(const std::string& title, const std::string& xl, const std:
     else
       s << "<line x1=\"" << lx << "\" y1=\"" << ly << "\" x2=\"" << lx + 20 << "\" y2=\"" << ly << "\" stroke=\""
         << c.color << "\" stroke-width=\"1.8\"" << (c.dashed ? " stroke-dasharray=\"6 4\"" : "") << "/>";
+    s << "<text x=\"" << lx + 26 << "\" y=\"" << ly + 4 << "\">" << xml(c.name) << "</text>\n";
+  }
+  s << "</svg>\n";
+  return s.str();
+}
+
+// General x-y plot with automatic "nice" ticks, optional log axes and bars.
+struct Axes {
+  bool logx = false, logy = false;
+  std::optional<double> ymin, ymax;
+};
+struct Series {
+  std::string name, color;
+  bool dashed = false, markers = false, hollow = false, bars = false;
+  std::vector<std::pair<double, double>> pts;
+};
+
+double nice_step(double range) {
+  const double raw = range / 6.0;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
+    if (m * mag >= raw) return m * mag;
+  return 10.0 * mag;
+}
+
+std::string svg_xy(const std::string& title, const std::string& xl, const std::string& yl,
+                   const std::vector<Series>& series, const Axes& ax = {},
+                   const std::vector<std::pair<double, std::string>>& xlabels = {}) {
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (const auto& c : series)
+    for (const auto& [x, y] : c.pts) {
+      if ((ax.logx && x <= 0) || (ax.logy && y <= 0)) continue;
+      x0 = std::min(x0, x);
+      x1 = std::max(x1, x);
+      y0 = std::min(y0, y);
+      y1 = std::max(y1, y);
+    }
+  if (x0 > x1) x0 = 0, x1 = 1;
+  if (y0 > y1) y0 = 0, y1 = 1;
+  if (ax.ymin) y0 = *ax.ymin;
+  if (ax.ymax) y1 = *ax.ymax;
+  auto tx = [&](double v) { return ax.logx ? std::log10(v) : v; };
+  auto ty = [&](double v) { return ax.logy ? std::log10(v) : v; };
+  double X0 = tx(x0), X1 = tx(x1), Y0 = ty(y0), Y1 = ty(y1);
+  std::vector<double> xt, yt;
+  auto ticks = [](double& a, double& b, bool log, std::vector<double>& t) {
+    if (b - a < 1e-12) {
+      a -= 0.5;
+      b += 0.5;
+    }
+    if (log) {
+      a = std::floor(a);
+      b = std::ceil(b);
+      for (double v = a; v <= b + 1e-9; v += 1.0) t.push_back(v);
+    } else {
+      const double st = nice_step(b - a);
+      a = std::floor(a / st + 1e-9) * st;
+      b = std::ceil(b / st - 1e-9) * st;
+      for (double v = a; v <= b + st * 1e-6; v += st) t.push_back(v);
+    }
+  };
+  ticks(X0, X1, ax.logx, xt);
+  ticks(Y0, Y1, ax.logy, yt);
+  const double B = xlabels.empty() ? 50.0 : 170.0, W = 660, H = 370 + B, L = 70, Rm = 220, T = 30;
+  auto X = [&](double x) { return L + (tx(x) - X0) / (X1 - X0) * (W - L - Rm); };
+  auto Y = [&](double y) { return H - B - (ty(y) - Y0) / (Y1 - Y0) * (H - T - B); };
+  auto PX = [&](double t) { return L + (t - X0) / (X1 - X0) * (W - L - Rm); };
+  auto PY = [&](double t) { return H - B - (t - Y0) / (Y1 - Y0) * (H - T - B); };
+  auto label = [](double t, bool log) { return log ? "1e" + fm("%.0f", t) : fm("%g", std::fabs(t) < 1e-12 ? 0.0 : t); };
+  std::ostringstream s;
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H << "\" viewBox=\"0 0 " << W
+    << " " << H << "\" font-family=\"sans-serif\" font-size=\"11\">\n";
+  s << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  s << "<text x=\"" << L << "\" y=\"18\" font-size=\"13\">" << xml(title) << "</text>\n";
+  if (xlabels.empty())
+    for (double t : xt)
+      s << "<line x1=\"" << fm("%.1f", PX(t)) << "\" y1=\"" << fm("%.1f", PY(Y0)) << "\" x2=\"" << fm("%.1f", PX(t))
+        << "\" y2=\"" << fm("%.1f", PY(Y1)) << "\" stroke=\"#ddd\"/><text x=\"" << fm("%.1f", PX(t)) << "\" y=\""
+        << fm("%.1f", H - B + 15) << "\" text-anchor=\"middle\">" << label(t, ax.logx) << "</text>\n";
+  else
+    for (const auto& [x, name] : xlabels)
+      s << "<text x=\"" << fm("%.1f", X(x)) << "\" y=\"" << fm("%.1f", H - B + 8) << "\" font-size=\"8\" transform=\"rotate(40 "
+        << fm("%.1f", X(x)) << " " << fm("%.1f", H - B + 8) << ")\">" << xml(name) << "</text>\n";
+  for (double t : yt)
+    s << "<line x1=\"" << L << "\" y1=\"" << fm("%.1f", PY(t)) << "\" x2=\"" << fm("%.1f", PX(X1)) << "\" y2=\""
+      << fm("%.1f", PY(t)) << "\" stroke=\"#ddd\"/><text x=\"" << L - 5 << "\" y=\"" << fm("%.1f", PY(t) + 4)
+      << "\" text-anchor=\"end\">" << label(t, ax.logy) << "</text>\n";
+  s << "<text x=\"" << fm("%.1f", (L + PX(X1)) / 2) << "\" y=\"" << H - (xlabels.empty() ? 12 : 2)
+    << "\" text-anchor=\"middle\">" << xml(xl) << "</text>\n";
+  s << "<text x=\"15\" y=\"" << fm("%.1f", (T + H - B) / 2) << "\" transform=\"rotate(-90 15 "
+    << fm("%.1f", (T + H - B) / 2) << ")\" text-anchor=\"middle\">" << xml(yl) << "</text>\n";
+  int row = 0;
+  for (const auto& c : series) {
+    std::vector<std::pair<double, double>> pts;
+    for (const auto& [x, y] : c.pts)
+      if (!(ax.logx && x <= 0) && !(ax.logy && y <= 0)) pts.emplace_back(x, y);
+    if (c.bars) {
+      for (const auto& [x, y] : pts)
+        s << "<rect x=\"" << fm("%.1f", X(x) - 3) << "\" y=\"" << fm("%.1f", Y(y)) << "\" width=\"6\" height=\""
+          << fm("%.1f", std::max(0.0, PY(Y0) - Y(y))) << "\" fill=\"" << c.color << "\"/>\n";
+    } else if (c.markers) {
+      for (const auto& [x, y] : pts)
+        s << "<circle cx=\"" << fm("%.1f", X(x)) << "\" cy=\"" << fm("%.1f", Y(y)) << "\" r=\"3.5\" fill=\""
+          << (c.hollow ? "none" : c.color) << "\" stroke=\"" << c.color << "\"/>\n";
+    } else if (!pts.empty()) {
+      s << "<polyline fill=\"none\" stroke=\"" << c.color << "\" stroke-width=\"1.8\""
+        << (c.dashed ? " stroke-dasharray=\"6 4\"" : "") << " points=\"";
+      for (const auto& [x, y] : pts) s << fm("%.1f", X(x)) << "," << fm("%.1f", Y(y)) << " ";
+      s << "\"/>\n";
+    }
+    const double ly = T + 10 + 16 * row++;
+    const double lx = W - Rm + 10;
+    if (c.markers)
+      s << "<circle cx=\"" << lx + 10 << "\" cy=\"" << ly << "\" r=\"3.5\" fill=\"" << (c.hollow ? "none" : c.color)
+        << "\" stroke=\"" << c.color << "\"/>";
+    else
+      s << "<line x1=\"" << lx << "\" y1=\"" << ly << "\" x2=\"" << lx + 20 << "\" y2=\"" << ly << "\" stroke=\""
+        << c.color << "\" stroke-width=\"" << (c.bars ? 6 : 1.8) << "\"" << (c.dashed ? " stroke-dasharray=\"6 4\"" : "")
+        << "/>";
     s << "<text x=\"" << lx + 26 << "\" y=\"" << ly + 4 << "\">" << xml(c.name) << "</text>\n";
   }
   s << "</svg>\n";
@@ -272,6 +393,240 @@ std::string stat_cells(const Stats& s, const char* f) {
          fm("%.3g", s.xmin) + " .. " + fm("%.3g", s.xmax) + " | " + std::to_string(s.within) + "/" + std::to_string(s.n);
 }
 
+// ------------------------------------------------------------ extra plots
+// Runs behind the plots that span data sets. Called once in collect mode
+// (md == nullptr: only the Specs are recorded) and once to render.
+const std::vector<double> kPlotAspects = {0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0};
+const std::vector<double> kPlotHeights = {0.1, 0.2, 0.3, 0.5, 1.0};
+const std::vector<std::pair<int, int>> kConvergenceLattices = {{2, 4}, {4, 8}, {8, 16}, {16, 32}};
+
+Spec flat_delta(double aspect, int nc, int ns, double alpha) {
+  Spec s;
+  s.le_sweep_deg = delta_sweep_deg(aspect);
+  s.chordwise = nc;
+  s.spanwise = ns;
+  s.wake = WakeModel::flat;
+  s.alpha_deg = {alpha};
+  return s;
+}
+
+const char* engine_color(Engine e) { return e == Engine::port ? "#7f7f7f" : e == Engine::legacy ? "#d62728" : "#ff7f0e"; }
+
+void extra_plots(Runner& runner, const std::vector<DataSetComparison>& comps, const std::vector<XRow>& xrows,
+                 std::map<std::string, std::string>* files, std::ostringstream* md) {
+  const bool render = md != nullptr;
+  const std::vector<Engine> variants = {Engine::legacy, Engine::reference};
+  auto usable = [&](Engine e) { return runner.available(e); };
+  if (render)
+    *md << "## 3. Plots across data sets\n\n"
+           "Generated with the numbers above (`vlmfig report`); the runs behind them are listed under each plot.\n\n";
+
+  // (a) AVL ground-effect ratio vs h/b.
+  for (double alpha : {10.0, 20.0}) {
+    Spec oge;
+    oge.le_sweep_deg = 70.0;
+    oge.wake = WakeModel::flat;
+    oge.alpha_deg = {alpha};
+    Spec ge = oge;
+    ge.heights = kPlotHeights;
+    std::vector<Series> ser;
+    const std::string tag = "alpha " + fm("%g", alpha);
+    for (const auto& c : comps) {
+      if (c.ds->id != "avl_3p40_delta70") continue;
+      for (const std::string model : {"T", "P"}) {
+        const std::string g = "CL(h/b)/CL(free air), model " + model + ", alpha " + fm("%g", alpha);
+        Series d;
+        d.name = "AVL model " + model + (model == "P" ? " (separate)" : "");
+        d.color = model == "T" ? "#1f77b4" : "#2ca02c";
+        d.markers = true;
+        d.hollow = model == "P";
+        for (const auto& r : c.runs) {
+          if (!r.available) continue;
+          for (const auto& p : r.points)
+            if (p.group == g) {
+              if (std::find_if(d.pts.begin(), d.pts.end(), [&](const auto& q) { return q.first == p.x; }) == d.pts.end())
+                d.pts.emplace_back(p.x, p.data);
+            }
+        }
+        std::sort(d.pts.begin(), d.pts.end());
+        if (!d.pts.empty()) ser.push_back(d);
+      }
+      for (const auto& r : c.runs) {
+        if (!r.available || r.engine == Engine::port) continue;
+        Series m;
+        m.name = engine_name(r.engine) + " 20x20 cos";
+        m.color = engine_color(r.engine);
+        for (const auto& p : r.points)
+          if (p.group == "CL(h/b)/CL(free air), model T, alpha " + fm("%g", alpha) && p.ok) m.pts.emplace_back(p.x, p.model);
+        std::sort(m.pts.begin(), m.pts.end());
+        if (!m.pts.empty()) ser.push_back(m);
+      }
+    }
+    for (Engine e : {Engine::port, Engine::legacy, Engine::reference}) {
+      if (!usable(e)) continue;
+      const auto& f = runner.get(e, oge);
+      const auto& g = runner.get(e, ge);
+      Series m;
+      m.name = engine_name(e) + " 5x4";
+      m.color = engine_color(e);
+      m.dashed = true;
+      for (std::size_t i = 0; i < g.size() && i < kPlotHeights.size(); ++i)
+        if (g[i].ok && f[0].ok) m.pts.emplace_back(kPlotHeights[i], g[i].loads.CL_potential / f[0].loads.CL_potential);
+      ser.push_back(m);
+    }
+    if (render) {
+      const std::string name = "avl_ground_ratio_alpha" + fm("%g", alpha) + ".svg";
+      (*files)[name] = svg_xy("70 deg delta: CLp(h/b) / CLp(free air), " + tag + " (flat wake)", "h/b (root TE height / span)",
+                              "ratio to free air", ser);
+      *md << "![AVL ground-effect ratio, " << tag << "](" << name << ")\n\n";
+    }
+  }
+  if (render)
+    *md << "AVL data: `validation_data/avl_3p40_delta70` (model T = level ground, the closer model; model P is "
+           "reported separately). Engines: flat wake in the chord plane, 10 nodes x 0.2 c0; solid lines on AVL's "
+           "20 x 20 cosine lattice (the port cannot run it), dashed on the PANEL.FOR 5 x 4 lattice for all three "
+           "engines.\n\n";
+
+  // (b) Kp and Kv vs aspect ratio.
+  std::map<Engine, std::vector<std::pair<double, double>>> kp, kv;
+  for (Engine e : variants) {
+    if (!usable(e)) continue;
+    for (double A : kPlotAspects) {
+      const auto& o = runner.get(e, flat_delta(A, 10, 20, 10.0));
+      if (o[0].ok) {
+        kp[e].emplace_back(A, o[0].loads.Kp);
+        kv[e].emplace_back(A, o[0].loads.Kv);
+      }
+    }
+  }
+  if (render) {
+    std::vector<Series> sp, sv;
+    Series slp{"slender pi A / 2 (Jones)", "#000000", true, false, false, false, {}};
+    for (double A : kPlotAspects)
+      if (A <= 2.0) slp.pts.emplace_back(A, std::numbers::pi * A / 2.0);
+    Series slv{"slender limit Kv = pi", "#000000", true, false, false, false,
+               {{kPlotAspects.front(), std::numbers::pi}, {kPlotAspects.back(), std::numbers::pi}}};
+    sp.push_back(slp);
+    sv.push_back(slv);
+    for (const auto& c : comps) {
+      if (c.ds->id != "vlmsa_vlmpc_delta") continue;
+      std::map<std::string, Series> p1, p2;
+      for (const auto& row : c.ds->rows) {
+        const auto A = number(row, "A");
+        const auto k1 = number(row, "Kp_per_rad"), k2 = number(row, "Kv_le");
+        const std::string lat = cell(row, "lattice");
+        if (!A || !k1 || !k2) continue;
+        for (auto* m : {&p1, &p2}) {
+          auto& se = (*m)[lat];
+          se.name = "VLM-SA " + lat;
+          se.markers = true;
+          se.hollow = lat.find("10x20") == std::string::npos;
+          se.color = "#1f77b4";
+        }
+        p1[lat].pts.emplace_back(*A, *k1);
+        p2[lat].pts.emplace_back(*A, *k2);
+      }
+      for (auto& [k, se] : p1) sp.push_back(se);
+      for (auto& [k, se] : p2) sv.push_back(se);
+    }
+    for (Engine e : variants) {
+      if (!kp.count(e)) continue;
+      sp.push_back({engine_name(e) + " 10x20", engine_color(e), false, false, false, false, kp[e]});
+      sv.push_back({engine_name(e) + " 10x20", engine_color(e), false, false, false, false, kv[e]});
+    }
+    (*files)["kp_vs_aspect_ratio.svg"] =
+        svg_xy("Pointed deltas: potential-lift factor Kp vs A (flat wake, alpha 10)", "aspect ratio A", "Kp (per rad)", sp);
+    (*files)["kv_vs_aspect_ratio.svg"] = svg_xy("Pointed deltas: vortex-lift factor Kv vs A (flat wake, alpha 10)",
+                                                "aspect ratio A", "Kv", sv, Axes{false, false, 0.0, std::nullopt});
+    *md << "![Kp vs A](kp_vs_aspect_ratio.svg)\n\n![Kv vs A](kv_vs_aspect_ratio.svg)\n\n"
+           "Pointed deltas (tan sweep = 4/A), 10 x 20 uniform lattice (VLM-SA's), flat wake 10 nodes x 0.2 c0, alpha "
+           "10 deg. VLM-SA: `validation_data/vlmsa_vlmpc_delta` (hollow: its 20 x 50 build). Slender-wing limits "
+           "(A -> 0): Kp -> pi A / 2 (drawn for A <= 2), Kv -> pi.\n\n";
+  }
+
+  // (c) Lattice convergence of Kp and Kv.
+  std::vector<Series> conv;
+  std::ostringstream tab;
+  tab << "| engine | quantity | " ;
+  for (auto [nc, ns] : kConvergenceLattices) tab << nc << " x " << ns << " | ";
+  tab << "extrapolated | observed order |\n|---|---|";
+  for (std::size_t i = 0; i < kConvergenceLattices.size() + 2; ++i) tab << "---|";
+  tab << "\n";
+  int colour = 0;
+  for (Engine e : variants) {
+    if (!usable(e)) continue;
+    std::vector<double> fkp, fkv, n;
+    for (auto [nc, ns] : kConvergenceLattices) {
+      const auto& o = runner.get(e, flat_delta(1.0, nc, ns, 10.0));
+      fkp.push_back(o[0].loads.Kp);
+      fkv.push_back(o[0].loads.Kv);
+      n.push_back(static_cast<double>(nc * ns));
+    }
+    if (!render) continue;
+    for (int q = 0; q < 2; ++q) {
+      const auto& f = q == 0 ? fkp : fkv;
+      const std::size_t k = f.size();
+      const double d1 = f[k - 3] - f[k - 2], d2 = f[k - 2] - f[k - 1];
+      const bool mono = d1 * d2 > 0 && std::fabs(d2) < std::fabs(d1);
+      const double p = mono ? std::log2(d1 / d2) : 0.0;
+      const double finf = mono ? f[k - 1] + (f[k - 1] - f[k - 2]) / (std::pow(2.0, p) - 1.0) : f[k - 1];
+      Series se;
+      se.name = engine_name(e) + (q == 0 ? " Kp" : " Kv") + (mono ? ", p = " + fm("%.2f", p) : ", not monotone");
+      se.color = std::vector<std::string>{"#d62728", "#9467bd", "#ff7f0e", "#8c564b"}[colour++ % 4];
+      se.dashed = q == 1;
+      for (std::size_t i = 0; i + (mono ? 0 : 1) < k; ++i) {
+        const double err = std::fabs(f[i] - finf) / std::fabs(finf);
+        if (err > 0) se.pts.emplace_back(n[i], err);
+      }
+      conv.push_back(se);
+      tab << "| " << engine_name(e) << " | " << (q == 0 ? "Kp" : "Kv") << " | ";
+      for (double v : f) tab << fm("%.5f", v) << " | ";
+      tab << (mono ? fm("%.5f", finf) : std::string("-")) << " | "
+          << (mono ? fm("%.2f", p) + " per halving of h (" + fm("%.2f", p / 2.0) + " per doubling of N)" : std::string("not monotone"))
+          << " |\n";
+    }
+  }
+  if (render) {
+    (*files)["lattice_convergence.svg"] = svg_xy("Delta A = 1: relative error vs panels (half wing), flat wake, alpha 10",
+                                                 "panels per half wing N", "|f - f_extrapolated| / f", conv,
+                                                 Axes{true, true, std::nullopt, std::nullopt});
+    *md << "![lattice convergence](lattice_convergence.svg)\n\n"
+           "Pointed delta A = 1, uniform lattices refined by 2 in both directions, flat wake 10 nodes x 0.2 c0, "
+           "alpha 10 deg. Error against the Richardson extrapolation from the three finest lattices (its observed "
+           "order p per halving of the panel size; the slope on the plot is p / 2 per doubling of N); the finest "
+           "lattice's point is the extrapolation's own error estimate.\n\n"
+        << tab.str() << "\n";
+  }
+
+  // (d) Cross-check: max relative difference per case.
+  if (render) {
+    Series b;
+    b.name = "max over coefficients (decade bound)";
+    b.color = "#1f77b4";
+    b.bars = true;
+    std::vector<std::pair<double, std::string>> names;
+    double worst = 0.0;
+    for (std::size_t i = 0; i < xrows.size(); ++i) {
+      double w = 0.0;
+      for (const auto& [k, v] : xrows[i].rel) w = std::max(w, v);
+      worst = std::max(worst, w);
+      // Decade bound (the last bits are machine-dependent): 10^ceil(log10 w),
+      // at least 1e-16.
+      const double bound = w > 1e-16 ? std::pow(10.0, std::ceil(std::log10(w))) : 1e-16;
+      b.pts.emplace_back(static_cast<double>(i + 1), xrows[i].ok ? bound : 1.0);
+      names.emplace_back(static_cast<double>(i + 1), xrows[i].name);
+    }
+    Series contract{"contract 1e-9", "#d62728", true, false, false, false,
+                    {{0.5, 1e-9}, {static_cast<double>(xrows.size()) + 0.5, 1e-9}}};
+    (*files)["crosscheck_max_rel_diff.svg"] =
+        svg_xy("Legacy variant vs Fortran port: max relative difference per case", "", "max |rel diff| (bound)",
+               {b, contract}, Axes{false, true, 1e-17, 1e-8}, names);
+    *md << "![cross-check per case](crosscheck_max_rel_diff.svg)\n\n"
+           "Each bar: the largest relative difference over the coefficients of section 4's table, rounded up to its "
+           "decade (a failed case is drawn at 1).\n\n";
+  }
+}
+
 }  // namespace
 
 std::filesystem::path find_repository_root(const std::filesystem::path& start) {
@@ -298,11 +653,14 @@ std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
   for (int pass = 0; pass < 2; ++pass) {
     runner.set_collect(pass == 0);
     comps.clear();
-    for (const auto& d : datasets) comps.push_back(compare_dataset(d, runner));
+    for (const auto& d : datasets) comps.push_back(compare_dataset(d, runner, datasets));
     if (claims_ds) claims = check_claims(*claims_ds, datasets, runner);
     std::ostringstream sink;
     run_effects(runner, sink, ref);
-    if (pass == 0) runner.run_pending();
+    if (pass == 0) {
+      extra_plots(runner, comps, {}, nullptr, nullptr);
+      runner.run_pending();
+    }
   }
   const auto xrows = crosscheck(opt.root / "tests/golden/cases", opt.legacy_exe, std::max(2, opt.threads));
 
@@ -320,31 +678,60 @@ std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
   md << ".\n\n";
 
   // ---------------- summary
-  md << "## 1. Summary: error against each data set\n\n"
-        "Error = engine - data, over the rows that are compared (excluded rows dropped, `report_separately` rows "
-        "counted in their own column). \"within\" = points inside the per-point tolerance (section 2 gives how it "
-        "is built). Peer-program rows mix quantities, so their per-quantity groups are in section 2.\n\n"
-        "| data set | kind | engine | set-up | points | RMS | max abs | bias | range | within tol | reported separately: points, RMS |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "## 1. Summary: how far each engine is from each data set\n\n"
+        "One line per data set, engine and set-up. Error = engine - data over the compared rows (excluded rows "
+        "dropped; `report_separately` rows, e.g. points past vortex breakdown, are in the last column, never "
+        "silently dropped). **Verdict**: experiments pass when, per aspect ratio, the RMS is at most the RMS of "
+        "the suction-analogy formula with VLM-SA's Kp and Kv on the same points + " << fm("%.3f", kBaselineRmsMargin)
+     << " (issue 4's margin; the baseline's own line is given); peer programs and closed forms pass when every "
+        "compared point is inside its per-point tolerance (section 2 gives how each tolerance is built and lists "
+        "every point outside it with the reason).\n\n"
+        "| data set | engine | set-up | points | RMS | max abs | within tol | verdict | reported separately: points, RMS |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : comps) {
     if (!c.not_compared.empty()) {
-      md << "| " << c.ds->id << " | " << c.ds->kind << " | - | - | not compared: " << esc(c.not_compared)
-         << " | | | | | | |\n";
+      md << "| " << c.ds->id << " (" << c.ds->kind << ") | - | - | | | | | not compared: " << esc(c.not_compared)
+         << " | |\n";
       continue;
     }
+    const char* f = c.ds->kind == "experiment" ? "%.4f" : "%.4g";
+    bool baseline_done = false;
     for (const auto& r : c.runs) {
-      md << "| " << c.ds->id << " | " << c.ds->kind << " | " << engine_name(r.engine) << " | " << esc(r.setup) << " | ";
-      if (!r.available) {
-        md << esc(r.note) << " | | | | | | |\n";
-        continue;
-      }
       std::vector<const ComparedPoint*> main, sep;
       for (const auto& p : r.points) (p.separate ? sep : main).push_back(&p);
+      if (!c.baseline_name.empty() && !baseline_done && r.available) {
+        // The method baseline on the same points (independent of the lattice).
+        std::vector<ComparedPoint> bp, bs;
+        for (const auto* p : main)
+          if (p->baseline) {
+            bp.push_back(*p);
+            bp.back().model = *p->baseline;
+          }
+        for (const auto* p : sep)
+          if (p->baseline) {
+            bs.push_back(*p);
+            bs.back().model = *p->baseline;
+          }
+        std::vector<const ComparedPoint*> bpp, bsp;
+        for (const auto& p : bp) bpp.push_back(&p);
+        for (const auto& p : bs) bsp.push_back(&p);
+        const Stats s = stats(bpp), t = stats(bsp);
+        md << "| " << c.ds->id << " | *baseline*: VLM-SA suction analogy | " << esc(c.baseline_name) << " | " << s.n
+           << " | " << fm(f, s.rms) << " | " << fm(f, s.max_abs) << " | " << s.within << "/" << s.n
+           << " | (reference for the verdicts below) | " << t.n << (t.n ? ", " + fm(f, t.rms) : std::string()) << " |\n";
+        baseline_done = true;
+      }
+      md << "| " << c.ds->id << " | " << engine_name(r.engine) << " | " << esc(r.setup) << " | ";
+      if (!r.available) {
+        md << " | | | | " << esc(r.note) << " | |\n";
+        continue;
+      }
       const Stats s = stats(main), t = stats(sep);
-      const char* f = c.ds->kind == "experiment" ? "%.4f" : "%.4g";
-      md << stat_cells(s, f) << " | " << t.n << (t.n ? ", " + fm(f, t.rms) : std::string()) << " |\n";
+      md << s.n << " | " << (s.n ? fm(f, s.rms) : "-") << " | " << (s.n ? fm(f, s.max_abs) : "-") << " | " << s.within
+         << "/" << s.n << " | " << r.verdict << " | " << t.n << (t.n ? ", " + fm(f, t.rms) : std::string()) << " |\n";
     }
   }
+  md << "\n";
 
   // ---------------- per data set
   md << "\n## 2. Data sets in detail\n\n"
@@ -368,7 +755,8 @@ std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
       md << "- Not compared: " << esc(c.not_compared) << ".\n\n";
       continue;
     }
-    md << "- Method: " << esc(c.method) << ".\n- Tolerance: " << esc(c.tolerance) << ".\n\n";
+    md << "- Method: " << esc(c.method) << ".\n- Tolerance: " << esc(c.tolerance) << ".\n- Verdict: "
+       << esc(c.verdict_rule) << ".\n\n";
     for (const auto& r : c.runs) {
       md << "**" << engine_name(r.engine) << "**, " << esc(r.setup) << ": ";
       if (!r.available) {
@@ -390,6 +778,32 @@ std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
            << " | " << t.n << (t.n ? ", " + fm("%.4g", t.rms) + ", " + fm("%.4g", t.max_abs) : std::string()) << " |\n";
       }
       md << "\n";
+      std::vector<const ComparedPoint*> miss;
+      for (const auto& p : r.points)
+        if (p.miss()) miss.push_back(&p);
+      const auto checks = baseline_checks(r);
+      if (!checks.empty()) {
+        md << "Against the baseline (" << esc(c.baseline_name) << "), compared points only: ";
+        bool first_check = true;
+        for (const auto& k : checks) {
+          md << (first_check ? "" : "; ") << k.group << ": " << k.n << " points, RMS " << fm("%.4f", k.rms)
+             << " vs baseline " << fm("%.4f", k.baseline_rms) << " + " << fm("%.3f", kBaselineRmsMargin) << " -> "
+             << (k.pass ? "pass" : "fail");
+          first_check = false;
+        }
+        md << ".\n\n";
+      }
+      if (miss.empty()) {
+        md << "Points outside the per-point tolerance: none.\n\n";
+      } else {
+        md << "Points outside the per-point tolerance (" << miss.size() << "):\n\n"
+           << "| point | group | data | model | error | tol | why |\n|---|---|---|---|---|---|---|\n";
+        for (const auto* p : miss)
+          md << "| " << esc(p->label) << " | " << esc(p->group) << " | " << fm("%.4f", p->data) << " | "
+             << fm("%.4f", p->model) << " | " << fm("%+.4f", p->model - p->data) << " | " << fm("%.4f", p->tol)
+             << " | " << esc(p->reason) << " |\n";
+        md << "\n";
+      }
     }
     // Plots for CL(alpha) experiments: one per aspect ratio.
     if (ds.kind == "experiment" && !c.runs.empty()) {
@@ -414,6 +828,18 @@ std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
           }
           curves[gi[key]].pts.emplace_back(p.x, p.data);
         }
+        {
+          // The method baseline (suction analogy with VLM-SA's Kp, Kv).
+          Curve b;
+          b.name = "VLM-SA Kp, Kv formula";
+          b.color = "#000000";
+          b.dashed = true;
+          std::map<double, double> byx;
+          for (const auto& p : c.runs[1].points)
+            if (p.label.rfind(A + " ", 0) == 0 && p.baseline) byx[p.x] = *p.baseline;
+          b.pts.assign(byx.begin(), byx.end());
+          if (!b.pts.empty()) curves.push_back(b);
+        }
         const std::vector<std::string> ecol = {"#d62728", "#ff7f0e", "#17becf"};
         int k = 0;
         for (const auto& r : c.runs) {
@@ -436,8 +862,10 @@ std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
     }
   }
 
+  extra_plots(runner, comps, xrows, &files, &md);
+
   // ---------------- cross-check
-  md << "## 3. Cross-check: legacy variant vs Fortran port\n\n"
+  md << "## 4. Cross-check: legacy variant vs Fortran port\n\n"
         "The case matrix of `tests/crosscheck` (copied to `tests/golden/cases/`), each case run by the modern "
         "legacy variant and by the port through the namelist `io::write_namelist` writes. Contract: 1e-9 relative.\n\n"
         "| coefficient | max relative difference over " << xrows.size() << " cases | worst case |\n|---|---|---|\n";
@@ -461,7 +889,7 @@ std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
   // ---------------- claims
   std::map<std::string, int> counts;
   for (const auto& c : claims) ++counts[verdict_name(c.verdict)];
-  md << "## 4. Paper claims (NASA CR-185572 Part II)\n\n"
+  md << "## 5. Paper claims (NASA CR-185572 Part II)\n\n"
         "Each claim of `validation_data/paper_claims/claims.toml` with its verdict. reproduced / not reproduced is "
         "decided on the port and the legacy variant (both must pass; they agree to 1e-9 on every number, asserted "
         "by the validation test). The wing of most figures and every lattice are not stated in the report: the "
@@ -489,10 +917,10 @@ std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
   }
 
   // ---------------- effects
-  md << "\n## 5. Effect of each quirk\n\n";
+  md << "\n## 6. Effect of each quirk\n\n";
   run_effects(runner, md, ref);
 
-  md << "\n## 6. Regression references\n\n"
+  md << "\n## 7. Regression references\n\n"
         "`tests/golden/` holds the legacy variant's JSON result of every case of the matrix above. They are "
         "regression references, not validation: they say the numbers did not change, not that they are right. "
         "`vlmfig diff OLD.json NEW.json` compares two results field by field; `tests/golden/regenerate.sh "

@@ -103,9 +103,52 @@ bool is_cl_alpha_experiment(const DataSet& ds) {
          !column_with_quantity(ds, "aspect_ratio").empty();
 }
 
-void compare_experiment(const DataSet& ds, const std::vector<RowClass>& cls, Runner& runner, DataSetComparison& out) {
+// Method baseline of a CL(alpha) experiment on pointed deltas: a peer data
+// set (pointed deltas, columns Kp and Kv, an aspect-ratio column) gives Kp,
+// Kv per A (its first row of each A); CL = Kp sin a cos^2 a + Kv cos a sin^2 a
+// is the suction analogy with that program's constants (Polhamus's formula).
+struct Baseline {
+  std::string name;
+  std::map<double, std::pair<double, double>> kp_kv;
+};
+Baseline find_baseline(const std::vector<DataSet>& all) {
+  Baseline b;
+  for (const auto& d : all) {
+    if (d.kind != "peer_program" || d.layout != "wide" || !d.geometry.count("planform") ||
+        d.geometry.at("planform") != "pointed_delta")
+      continue;
+    const std::string car = column_with_quantity(d, "aspect_ratio"), ckp = column_with_quantity(d, "Kp"),
+                      ckv = column_with_quantity(d, "Kv");
+    if (car.empty() || ckp.empty() || ckv.empty()) continue;
+    std::string lattices;
+    for (const auto& r : d.rows) {
+      const auto A = number(r, car), kp = number(r, ckp), kv = number(r, ckv);
+      if (!A || !kp || !kv || b.kp_kv.count(*A)) continue;
+      b.kp_kv[*A] = {*kp, *kv};
+      const std::string lat = cell(r, "lattice");
+      if (!lat.empty() && lattices.find(lat) == std::string::npos) lattices += (lattices.empty() ? "" : ", ") + lat;
+    }
+    if (!b.kp_kv.empty()) {
+      b.name = "suction-analogy formula CL = Kp sin a cos^2 a + Kv cos a sin^2 a with Kp, Kv of `" + d.id + "`" +
+               (lattices.empty() ? std::string() : " (" + lattices + ")");
+      return b;
+    }
+  }
+  return b;
+}
+
+void compare_experiment(const DataSet& ds, const std::vector<RowClass>& cls, Runner& runner, DataSetComparison& out,
+                        const std::vector<DataSet>& all) {
   const std::string ca = column_with_quantity(ds, "alpha_deg"), ccl = column_with_quantity(ds, "CL"),
                     car = column_with_quantity(ds, "aspect_ratio");
+  const Baseline base = find_baseline(all);
+  out.baseline_name = base.name;
+  out.verdict_rule = base.name.empty()
+                         ? "all compared points within the per-point tolerance"
+                         : "per aspect ratio, RMS over the compared points <= the method baseline's RMS over the same "
+                           "points + " + fmt("%.3f", kBaselineRmsMargin) +
+                               " (issue 4's margin; the baseline is the " + base.name +
+                               "): an engine passes when it is as close to the data as the suction analogy itself";
   const double cl_abs = unc(ds, "CL", 0.0), a_abs = unc(ds, "alpha_deg", 0.0);
   out.method = "CL(alpha) of each row at its own alpha, pointed delta of the row's aspect ratio (tan sweep = 4/A), "
                "free air, relaxed wake (VLM-FIG's normal mode), moments about the apex";
@@ -185,6 +228,12 @@ void compare_experiment(const DataSet& ds, const std::vector<RowClass>& cls, Run
           p.tol = cl_abs + std::fabs(slope[r]) * a_abs + kExperimentAllowance * std::fabs(*cl);
           p.separate = cls[r].status == RowStatus::separate;
           p.separate_rule = rule_text(ds, cls[r]);
+          if (auto it = base.kp_kv.find(*A); it != base.kp_kv.end()) {
+            const double ar = *a * kDeg;
+            p.baseline_potential = it->second.first * std::sin(ar) * std::cos(ar) * std::cos(ar);
+            p.baseline = it->second.first * std::sin(ar) * std::cos(ar) * std::cos(ar) +
+                         it->second.second * std::cos(ar) * std::sin(ar) * std::sin(ar);
+          }
           run.points.push_back(p);
         }
       }
@@ -466,7 +515,137 @@ void compare_closed_form(const DataSet& ds, const std::vector<RowClass>& cls, Ru
   }
 }
 
+
+// The lattice of a set-up text ("10 x 9 ...", "lattice of each row" -> 0).
+int panels_of(const std::string& setup) {
+  std::smatch m;
+  static const std::regex re("^([0-9]+) x ([0-9]+)");
+  return std::regex_search(setup, m, re) ? std::stoi(m[1]) * std::stoi(m[2]) : 0;
+}
+
+const ComparedPoint* same_point(const EngineRun& run, const ComparedPoint& p) {
+  for (const auto& q : run.points)
+    if (q.label == p.label && q.group == p.group && q.ok) return &q;
+  return nullptr;
+}
+
+// A reason for every miss, from facts the comparison has: the method
+// baseline at the point, the same engine on a finer lattice, the other
+// variant on the same set-up.
+std::string miss_reason(const DataSetComparison& c, const EngineRun& run, const ComparedPoint& p) {
+  const double err = p.model - p.data;
+  std::string r;
+  if (p.baseline) {
+    const double be = *p.baseline - p.data;
+    if (std::fabs(be) > p.tol)
+      return "the suction analogy itself misses this point (baseline error " + fmt("%+.4f", be) + ", tol " +
+             fmt("%.4f", p.tol) + "): a limit of the attached-vortex model, not of this engine";
+    r = "baseline error " + fmt("%+.4f", be) + " (" + fmt("%.0f", 100.0 * std::fabs(be) / p.tol) + " % of tol)";
+    if (std::fabs(be) > 0.75 * p.tol) r += ": a point the suction analogy barely meets either";
+    if (p.baseline_potential && p.data < *p.baseline_potential)
+      r += " - the measured CL is below the potential lift alone (baseline Kp sin a cos^2 a = " +
+           fmt("%.4f", *p.baseline_potential) +
+           "), i.e. under the attached-flow slope, which no suction-analogy model can reach (reading or "
+           "zero offset of the data, or a low-alpha viscous effect)";
+  }
+  // Same engine on a finer lattice.
+  for (const auto& o : c.runs) {
+    if (&o == &run || o.engine != run.engine || !o.available || panels_of(o.setup) <= panels_of(run.setup)) continue;
+    if (const ComparedPoint* q = same_point(o, p)) {
+      const double oe = q->model - q->data;
+      r += std::string(r.empty() ? "" : "; ") + "on " + o.setup.substr(0, o.setup.find(',')) + " the same engine gives " +
+           fmt("%+.4f", oe) +
+           (std::fabs(oe) <= q->tol ? " (within tol): lattice resolution - the coarse lattice's Kp and Kv lie above "
+                                      "their converged values (lattice-convergence plot)"
+                                    : " (still outside)");
+      break;
+    }
+  }
+  // The other variant on the same set-up.
+  for (const auto& o : c.runs) {
+    if (&o == &run || o.setup != run.setup || !o.available || o.engine == run.engine || o.engine == Engine::port ||
+        run.engine == Engine::port)
+      continue;
+    if (const ComparedPoint* q = same_point(o, p)) {
+      const double oe = q->model - q->data;
+      if (std::fabs(oe) <= q->tol && run.engine == Engine::legacy)
+        r += std::string(r.empty() ? "" : "; ") + "the reference variant is within tol here (" + fmt("%+.4f", oe) +
+             "): a quirk of the 1990 program (QUIRKS.md; section 6 gives each quirk's effect)";
+      else if (std::fabs(oe) > q->tol)
+        r += std::string(r.empty() ? "" : "; ") + engine_name(o.engine) + " misses too (" + fmt("%+.4f", oe) +
+             "): a modelling difference shared by both variants";
+      else
+        r += std::string(r.empty() ? "" : "; ") + engine_name(o.engine) + " is within tol (" + fmt("%+.4f", oe) + ")";
+      break;
+    }
+  }
+  if (c.ds && c.ds->kind == "peer_program" && r.find("quirk") == std::string::npos)
+    r += std::string(r.empty() ? "" : "; ") + "code-to-code difference beyond the allowance, not explained further here";
+  if (r.empty()) r = "error " + fmt("%+.4f", err) + " beyond tol " + fmt("%.4f", p.tol) + "; no explanation recorded";
+  return r;
+}
+
+void explain_and_judge(DataSetComparison& c) {
+  for (auto& run : c.runs)
+    for (auto& p : run.points)
+      if (p.miss()) p.reason = miss_reason(c, run, p);
+  for (auto& run : c.runs) {
+    if (!run.available) {
+      run.verdict = "not run";
+      run.pass = false;
+      continue;
+    }
+    std::vector<const ComparedPoint*> main;
+    int misses = 0;
+    for (const auto& p : run.points)
+      if (!p.separate && p.ok) {
+        main.push_back(&p);
+        misses += p.miss() ? 1 : 0;
+      }
+    const std::string pts = misses == 0 ? (main.size() == 1 ? std::string("the 1 point within tol")
+                                                            : "all " + std::to_string(main.size()) + " points within tol")
+                                        : std::to_string(misses) + " of " + std::to_string(main.size()) +
+                                              " points outside tol (listed with reasons in section 2)";
+    const auto checks = baseline_checks(run);
+    if (!checks.empty()) {
+      bool all = true;
+      std::string t;
+      for (const auto& k : checks) {
+        all = all && k.pass;
+        t += (t.empty() ? "" : "; ") + k.group + " RMS " + fmt("%.4f", k.rms) + (k.pass ? " <= " : " > ") +
+             fmt("%.4f", k.baseline_rms) + " + " + fmt("%.3f", kBaselineRmsMargin);
+      }
+      run.pass = all;
+      run.verdict = std::string(all ? "**pass**" : "**fail**") + " (" + t + "); " + pts;
+    } else {
+      run.pass = misses == 0 && !main.empty();
+      run.verdict = std::string(run.pass ? "**pass**" : "**fail**") + ": " + pts;
+    }
+  }
+}
 }  // namespace
+
+std::vector<BaselineCheck> baseline_checks(const EngineRun& run) {
+  std::map<std::string, std::vector<const ComparedPoint*>> by;
+  for (const auto& p : run.points)
+    if (!p.separate && p.ok && p.baseline) by[p.label.substr(0, p.label.find(' '))].push_back(&p);
+  std::vector<BaselineCheck> out;
+  for (const auto& [g, pts] : by) {
+    BaselineCheck k;
+    k.group = g;
+    double s = 0.0, b = 0.0;
+    for (const auto* p : pts) {
+      s += (p->model - p->data) * (p->model - p->data);
+      b += (*p->baseline - p->data) * (*p->baseline - p->data);
+    }
+    k.n = static_cast<int>(pts.size());
+    k.rms = std::sqrt(s / k.n);
+    k.baseline_rms = std::sqrt(b / k.n);
+    k.pass = k.rms <= k.baseline_rms + kBaselineRmsMargin;
+    out.push_back(k);
+  }
+  return out;
+}
 
 Stats stats(const std::vector<const ComparedPoint*>& pts) {
   Stats s;
@@ -492,7 +671,7 @@ Stats stats(const std::vector<const ComparedPoint*>& pts) {
   return s;
 }
 
-DataSetComparison compare_dataset(const DataSet& ds, Runner& runner) {
+DataSetComparison compare_dataset(const DataSet& ds, Runner& runner, const std::vector<DataSet>& all) {
   DataSetComparison out;
   out.ds = &ds;
   const auto cls = classify(ds);
@@ -500,7 +679,7 @@ DataSetComparison compare_dataset(const DataSet& ds, Runner& runner) {
   if (ds.kind == "paper_claim") {
     out.not_compared = "paper claims: checked claim by claim in the paper-claims section";
   } else if (is_cl_alpha_experiment(ds)) {
-    compare_experiment(ds, cls, runner, out);
+    compare_experiment(ds, cls, runner, out, all);
   } else if (is_wide_delta_peer(ds)) {
     compare_wide_peer(ds, cls, runner, out);
   } else if (is_long_peer(ds)) {
@@ -511,11 +690,14 @@ DataSetComparison compare_dataset(const DataSet& ds, Runner& runner) {
     out.not_compared =
         "rectangular planform: not expressible in VLM-FIG's planform input (a tip is where the leading edge "
         "reaches the trailing edge; tip_chord must be below the root chord), and VLM-FIG has no side-edge "
-        "vortex term for Kv_se. Discovered and classified only";
+        "vortex term for Kv_se. Discovered and classified only (its Kp is checked against a hand-made rectangular "
+        "lattice in tests/unit/analytic_test.cpp)";
   } else {
     out.not_compared = "no comparison is defined for this data set's kind/quantities; it was discovered and its "
                        "rules applied (row counts above)";
   }
+  if (out.verdict_rule.empty()) out.verdict_rule = "all compared points within the per-point tolerance";
+  explain_and_judge(out);
   return out;
 }
 

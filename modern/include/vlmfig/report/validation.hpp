@@ -14,6 +14,8 @@
 // [[exclude]] rows are listed with the rule that dropped them.
 #pragma once
 
+#include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,6 +47,13 @@ struct ComparedPoint {
   bool separate = false;
   std::string separate_rule;  // reason index text when separate
   bool ok = false;            // model computed
+  // Method baseline at this point (experiments: the suction-analogy formula
+  // with VLM-SA's Kp, Kv for the same wing), when one is available.
+  std::optional<double> baseline;
+  std::optional<double> baseline_potential;  // its potential part Kp sin a cos^2 a
+  // Compared (not separate), computed and |model - data| > tol.
+  bool miss() const { return ok && !separate && std::fabs(model - data) > tol; }
+  std::string reason;  // why, for a miss (never empty for a miss)
 };
 
 struct Stats {
@@ -55,12 +64,18 @@ struct Stats {
 };
 Stats stats(const std::vector<const ComparedPoint*>& pts);
 
+// Margin of issue 4 for an experiment's RMS over the method baseline's RMS.
+inline constexpr double kBaselineRmsMargin = 0.005;
+
 struct EngineRun {
   Engine engine = Engine::legacy;
   std::string setup;  // e.g. "5 x 4, relaxed wake (as listed)"
   bool available = true;
   std::string note;  // why not available / not run
   std::vector<ComparedPoint> points;
+  // One-line verdict for the summary, and whether it is a pass.
+  std::string verdict;
+  bool pass = false;
 };
 
 struct DataSetComparison {
@@ -72,10 +87,26 @@ struct DataSetComparison {
   int rows = 0, excluded = 0, separate = 0;
   std::vector<int> excluded_by_rule, separate_by_rule;
   std::vector<EngineRun> runs;
+  // The method baseline (empty: none), its RMS per statistics group over the
+  // compared points, and the rule the verdict applies.
+  std::string baseline_name;
+  std::string verdict_rule;
 };
 
 // Pure in the Runner: call once with runner.set_collect(true), run_pending(),
-// then again to get the numbers.
-DataSetComparison compare_dataset(const DataSet& ds, Runner& runner);
+// then again to get the numbers. `all` (every discovered data set) supplies
+// the method baseline of an experiment: a peer data set with Kp and Kv of the
+// same pointed deltas (VLM-SA).
+DataSetComparison compare_dataset(const DataSet& ds, Runner& runner, const std::vector<DataSet>& all = {});
+
+// Verdict of an experiment run: per aspect ratio, RMS over the compared
+// points <= the baseline's RMS over the same points + kBaselineRmsMargin.
+struct BaselineCheck {
+  std::string group;  // "A=1.0"
+  int n = 0;
+  double rms = 0.0, baseline_rms = 0.0;
+  bool pass = false;
+};
+std::vector<BaselineCheck> baseline_checks(const EngineRun& run);
 
 }  // namespace vlmfig::report

@@ -39,6 +39,9 @@ TEST_P(Golden, MatchesReference) {
   vlmfig::io::DiffOptions opt;
   opt.rtol = 1e-10;
   opt.atol = 1e-12;
+  // Written by regenerate.sh through the CLI, which stamps its provenance
+  // (hash of the case file bytes, variant, solver and version): not a result.
+  opt.ignore.push_back("case_fingerprint");
   const auto d = vlmfig::io::diff_results(old, now, opt);
   EXPECT_TRUE(d.equal()) << vlmfig::io::format_diff(d, "expected/" + name + ".json", "current build", opt)
                          << "If the change is intended: tests/golden/regenerate.sh \"why\"";

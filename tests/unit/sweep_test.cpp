@@ -159,7 +159,8 @@ TEST(ResultJson, RcondAndItsThresholdsAreReported) {
   EXPECT_TRUE(j.at("points").at(1).at("rcond").is_null());  // not estimated
   // A computed sweep: every point has an estimate above the rejection
   // threshold and at most 1 (rcond = 1 / (|A|_1 |A^-1|_1) <= 1).
-  for (const auto& p : io::to_json(sweep_result()).at("points")) {
+  const nlohmann::json computed = io::to_json(sweep_result());  // kept alive for the loop (C++20 range-for)
+  for (const auto& p : computed.at("points")) {
     EXPECT_GE(p.at("rcond").get<double>(), 1e-14);
     EXPECT_LE(p.at("rcond").get<double>(), 1.0);
   }

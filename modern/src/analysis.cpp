@@ -201,6 +201,21 @@ PointSolution solve_point(const Case& c, const OperatingPoint& op, Factorization
   trace.arc_length = m.wake_traced_node_to_node;
   trace.ground = images.ground ? &*images.ground : nullptr;
 
+  // Factor `a` into the cache entry (reusable) or the local solver; record
+  // rcond and the factorisation time.
+  auto factor = [&](const Eigen::MatrixXd& a, int ncount) -> const DenseSolver* {
+    DenseSolver& target = reusable ? cache->add(op.flap_deflections_deg).solver : local_solver;
+    {
+      PhaseTimer t(times.factorisation_s);
+      const SolveStatus fs = target.factorize(a);
+      if (!fs.ok) throw AnalysisError("solve at NCOUNT " + std::to_string(ncount) + ": " + fs.message);
+      s.rcond = fs.rcond;
+    }
+    ++times.factorisations;
+    if (reusable) cache->find(op.flap_deflections_deg)->rcond = s.rcond;
+    return &target;
+  };
+
   int ncount = 0;
   for (;;) {
     // Phase 1.
@@ -233,16 +248,7 @@ PointSolution solve_point(const Case& c, const OperatingPoint& op, Factorization
         times.refinement_steps += steps;
       }
       if (!refined) {
-        DenseSolver& target = reusable ? cache->add(op.flap_deflections_deg).solver : local_solver;
-        {
-          PhaseTimer t(times.factorisation_s);
-          const SolveStatus fs = target.factorize(a_fast);
-          if (!fs.ok) throw AnalysisError("solve at NCOUNT " + std::to_string(ncount) + ": " + fs.message);
-          s.rcond = fs.rcond;
-        }
-        ++times.factorisations;
-        solver = &target;
-        if (reusable) cache->find(op.flap_deflections_deg)->rcond = s.rcond;
+        solver = factor(a_fast, ncount);
         PhaseTimer t(times.solve_s);
         const SolveStatus ss = solver->solve(rhs, s.gamma);
         if (!ss.ok) throw AnalysisError("solve at NCOUNT " + std::to_string(ncount) + ": " + ss.message);
@@ -254,16 +260,7 @@ PointSolution solve_point(const Case& c, const OperatingPoint& op, Factorization
         PhaseTimer t(times.influence_s);
         a = assembler->matrix(s.wake, deltd, di, closure);
       }
-      DenseSolver& target = reusable ? cache->add(op.flap_deflections_deg).solver : local_solver;
-      {
-        PhaseTimer t(times.factorisation_s);
-        const SolveStatus fs = target.factorize(a);
-        if (!fs.ok) throw AnalysisError("solve at NCOUNT " + std::to_string(ncount) + ": " + fs.message);
-        s.rcond = fs.rcond;
-      }
-      ++times.factorisations;
-      solver = &target;
-      if (reusable) cache->find(op.flap_deflections_deg)->rcond = s.rcond;
+      solver = factor(a, ncount);
     }
     deltd = slopes;
     if (cached || !fast) {

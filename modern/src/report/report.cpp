@@ -61,6 +61,27 @@ struct Curve {
   std::vector<std::pair<double, double>> pts;
 };
 
+// One series' polyline through pts (mapped by X, Y), and its legend entry at
+// (lx, ly): a marker or a line sample of the given width, then the name.
+template <class FX, class FY>
+void svg_polyline(std::ostream& s, const std::vector<std::pair<double, double>>& pts, const std::string& color,
+                  bool dashed, FX X, FY Y) {
+  s << "<polyline fill=\"none\" stroke=\"" << color << "\" stroke-width=\"1.8\""
+    << (dashed ? " stroke-dasharray=\"6 4\"" : "") << " points=\"";
+  for (const auto& [x, y] : pts) s << fm("%.1f", X(x)) << "," << fm("%.1f", Y(y)) << " ";
+  s << "\"/>\n";
+}
+void svg_legend_entry(std::ostream& s, double lx, double ly, const std::string& name, const std::string& color,
+                      bool markers, bool hollow, bool dashed, double width) {
+  if (markers)
+    s << "<circle cx=\"" << lx + 10 << "\" cy=\"" << ly << "\" r=\"3.5\" fill=\"" << (hollow ? "none" : color)
+      << "\" stroke=\"" << color << "\"/>";
+  else
+    s << "<line x1=\"" << lx << "\" y1=\"" << ly << "\" x2=\"" << lx + 20 << "\" y2=\"" << ly << "\" stroke=\""
+      << color << "\" stroke-width=\"" << width << "\"" << (dashed ? " stroke-dasharray=\"6 4\"" : "") << "/>";
+  s << "<text x=\"" << lx + 26 << "\" y=\"" << ly + 4 << "\">" << xml(name) << "</text>\n";
+}
+
 std::string svg_plot(const std::string& title, const std::string& xl, const std::string& yl,
                      const std::vector<Curve>& curves) {
   double x0 = 0, x1 = 1, y0 = 0, y1 = 0.1;
@@ -99,20 +120,9 @@ std::string svg_plot(const std::string& title, const std::string& xl, const std:
         s << "<circle cx=\"" << fm("%.1f", X(x)) << "\" cy=\"" << fm("%.1f", Y(y)) << "\" r=\"3.5\" fill=\""
           << (c.hollow ? "none" : c.color) << "\" stroke=\"" << c.color << "\"/>\n";
     } else if (!c.pts.empty()) {
-      s << "<polyline fill=\"none\" stroke=\"" << c.color << "\" stroke-width=\"1.8\""
-        << (c.dashed ? " stroke-dasharray=\"6 4\"" : "") << " points=\"";
-      for (const auto& [x, y] : c.pts) s << fm("%.1f", X(x)) << "," << fm("%.1f", Y(y)) << " ";
-      s << "\"/>\n";
+      svg_polyline(s, c.pts, c.color, c.dashed, X, Y);
     }
-    const double ly = T + 10 + 16 * row++;
-    const double lx = W - Rm + 10;
-    if (c.markers)
-      s << "<circle cx=\"" << lx + 10 << "\" cy=\"" << ly << "\" r=\"3.5\" fill=\"" << (c.hollow ? "none" : c.color)
-        << "\" stroke=\"" << c.color << "\"/>";
-    else
-      s << "<line x1=\"" << lx << "\" y1=\"" << ly << "\" x2=\"" << lx + 20 << "\" y2=\"" << ly << "\" stroke=\""
-        << c.color << "\" stroke-width=\"1.8\"" << (c.dashed ? " stroke-dasharray=\"6 4\"" : "") << "/>";
-    s << "<text x=\"" << lx + 26 << "\" y=\"" << ly + 4 << "\">" << xml(c.name) << "</text>\n";
+    svg_legend_entry(s, W - Rm + 10, T + 10 + 16 * row++, c.name, c.color, c.markers, c.hollow, c.dashed, 1.8);
   }
   s << "</svg>\n";
   return s.str();
@@ -217,21 +227,10 @@ std::string svg_xy(const std::string& title, const std::string& xl, const std::s
         s << "<circle cx=\"" << fm("%.1f", X(x)) << "\" cy=\"" << fm("%.1f", Y(y)) << "\" r=\"3.5\" fill=\""
           << (c.hollow ? "none" : c.color) << "\" stroke=\"" << c.color << "\"/>\n";
     } else if (!pts.empty()) {
-      s << "<polyline fill=\"none\" stroke=\"" << c.color << "\" stroke-width=\"1.8\""
-        << (c.dashed ? " stroke-dasharray=\"6 4\"" : "") << " points=\"";
-      for (const auto& [x, y] : pts) s << fm("%.1f", X(x)) << "," << fm("%.1f", Y(y)) << " ";
-      s << "\"/>\n";
+      svg_polyline(s, pts, c.color, c.dashed, X, Y);
     }
-    const double ly = T + 10 + 16 * row++;
-    const double lx = W - Rm + 10;
-    if (c.markers)
-      s << "<circle cx=\"" << lx + 10 << "\" cy=\"" << ly << "\" r=\"3.5\" fill=\"" << (c.hollow ? "none" : c.color)
-        << "\" stroke=\"" << c.color << "\"/>";
-    else
-      s << "<line x1=\"" << lx << "\" y1=\"" << ly << "\" x2=\"" << lx + 20 << "\" y2=\"" << ly << "\" stroke=\""
-        << c.color << "\" stroke-width=\"" << (c.bars ? 6 : 1.8) << "\"" << (c.dashed ? " stroke-dasharray=\"6 4\"" : "")
-        << "/>";
-    s << "<text x=\"" << lx + 26 << "\" y=\"" << ly + 4 << "\">" << xml(c.name) << "</text>\n";
+    svg_legend_entry(s, W - Rm + 10, T + 10 + 16 * row++, c.name, c.color, c.markers, c.hollow, c.dashed,
+                     c.bars ? 6.0 : 1.8);
   }
   s << "</svg>\n";
   return s.str();

@@ -15,6 +15,18 @@ set(VLMFIG_FORTRAN_CHECK -O0 -g -fcheck=all -finit-real=snan
     CACHE INTERNAL "flags of the Fortran checking build")
 
 set(LF ${CMAKE_CURRENT_SOURCE_DIR})
+
+# -Wall stays on every compile of the port; its ~450 warnings per TOO.FOR
+# compile are all of the kinds RESTORATION.md section 4 explains (W-1..W-5,
+# patterns in documented_warnings.txt).  The compiler launcher
+# tools/fortran_warnings_filter.sh writes each compile's full stderr to
+# OBJECT.warnings.log and shows on the console only the rest: a warning of
+# any other kind is printed and fails that compile.  A user launcher
+# (CMAKE_Fortran_COMPILER_LAUNCHER, e.g. ccache) runs after it.
+find_program(VLMFIG_BASH bash REQUIRED)
+set(VLMFIG_FORTRAN_LAUNCHER ${VLMFIG_BASH} ${LF}/tools/fortran_warnings_filter.sh
+    ${LF}/documented_warnings.txt ${CMAKE_Fortran_COMPILER_LAUNCHER}
+    CACHE INTERNAL "compiler launcher of the Fortran port: documented -Wall kinds to a log")
 set(LEGACY_COMMON_SRC ${LF}/vlmfix.f ${LF}/leqt1f_lapack.f)
 
 # add_legacy_exe(NAME TOO_SOURCE INCLUDE_DIR CHECKING EXTRA_SOURCES...)
@@ -22,7 +34,8 @@ function(add_legacy_exe name too incdir checking)
   add_executable(${name} ${too} ${LEGACY_COMMON_SRC} ${ARGN})
   set_target_properties(${name} PROPERTIES LINKER_LANGUAGE Fortran
     Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/mod_${name}
-    Fortran_PREPROCESS OFF)
+    Fortran_PREPROCESS OFF
+    Fortran_COMPILER_LAUNCHER "${VLMFIG_FORTRAN_LAUNCHER}")
   # INCLUDE 'PANEL.FOR'/'DATA.FOR' resolve in incdir; 'BLOK.FOR' in ${LF}.
   target_include_directories(${name} PRIVATE ${incdir} ${LF})
   target_compile_options(${name} PRIVATE ${VLMFIG_FORTRAN_BASE} ${VLMFIG_FORTRAN_WARN})

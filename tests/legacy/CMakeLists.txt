@@ -22,7 +22,8 @@ gtest_discover_tests(legacy_port_test
 
 add_executable(leqt1f_shim_check leqt1f_shim_check.f ${CMAKE_CURRENT_SOURCE_DIR}/../../legacy_fortran/leqt1f_lapack.f)
 set_target_properties(leqt1f_shim_check PROPERTIES LINKER_LANGUAGE Fortran
-  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  Fortran_COMPILER_LAUNCHER "${VLMFIG_FORTRAN_LAUNCHER}")
 target_compile_options(leqt1f_shim_check PRIVATE -Wall ${VLMFIG_FORTRAN_CHECK})
 find_package(LAPACK REQUIRED)
 target_link_libraries(leqt1f_shim_check PRIVATE ${LAPACK_LIBRARIES})
@@ -37,6 +38,17 @@ foreach(src TOO.FOR vlmfix.f vlmnml.f leqt1f_lapack.f)
       -D SRC=${CMAKE_CURRENT_SOURCE_DIR}/../../legacy_fortran/${src}
       -D INC1=${CMAKE_CURRENT_SOURCE_DIR}/../../legacy_fortran/listed
       -D INC2=${CMAKE_CURRENT_SOURCE_DIR}/../../legacy_fortran
+      -D LIST=${CMAKE_CURRENT_SOURCE_DIR}/../../legacy_fortran/documented_warnings.txt
       -P ${CMAKE_CURRENT_SOURCE_DIR}/fortran_warnings.cmake)
   set_tests_properties(LegacyFortranWarnings.${src} PROPERTIES LABELS legacy)
 endforeach()
+
+# The build's compiler launcher: a documented kind goes to the log and not to
+# the console; any other kind is shown and fails the compile.
+add_test(NAME LegacyFortranWarnings.LauncherHidesDocumentedAndFailsOnNewKind
+  COMMAND ${CMAKE_COMMAND} -D FC=${CMAKE_Fortran_COMPILER}
+    -D "LAUNCHER=${VLMFIG_FORTRAN_LAUNCHER}"
+    -D WORK=${CMAKE_CURRENT_BINARY_DIR}/launcher_check
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/fortran_launcher_check.cmake)
+set_tests_properties(LegacyFortranWarnings.LauncherHidesDocumentedAndFailsOnNewKind
+  PROPERTIES LABELS legacy)

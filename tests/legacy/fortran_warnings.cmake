@@ -1,7 +1,10 @@
 # ctest script: compile the port with -Wall (syntax and semantics only) and
 # fail on any warning whose kind is not one of those RESTORATION.md (section
-# 4, W-1..W-5) explains as required by faithfulness.
+# 4, W-1..W-5) explains as required by faithfulness; the kinds are the
+# patterns of legacy_fortran/documented_warnings.txt, the same list the build's
+# compiler launcher (legacy_fortran/tools/fortran_warnings_filter.sh) uses.
 # -D FC=gfortran -D SRC=.../TOO.FOR -D INC1=.../listed -D INC2=.../legacy_fortran
+#   -D LIST=.../documented_warnings.txt
 execute_process(
   COMMAND ${FC} -fsyntax-only -Wall -ffixed-form -ffixed-line-length-72
           -Werror=line-truncation -I${INC1} -I${INC2} ${SRC}
@@ -12,12 +15,17 @@ endif()
 # CMake lists split on ";", which gfortran messages contain.
 string(REPLACE ";" "," err "${err}")
 string(REGEX MATCHALL "Warning: [^\n]*" warnings "${err}")
-set(allowed
-  "Padding of [0-9]+ bytes required before .* in COMMON"  # W-1 BLOK.FOR as printed
-  "Unused variable .* declared at"                       # W-2 BLOK.FOR's local arrays
-  "Shared DO termination label"                          # W-3 the listing's DO style
-  "moved from stack to static storage"                   # W-4 large local arrays
-  "may be used uninitialized")                           # W-5 GEOM's ICE loop
+file(STRINGS ${LIST} lines)
+set(allowed "")
+foreach(line IN LISTS lines)
+  if(line MATCHES "^W-[0-9]+\t(.+)$")
+    list(APPEND allowed "${CMAKE_MATCH_1}")
+  endif()
+endforeach()
+list(LENGTH allowed nallowed)
+if(nallowed EQUAL 0)
+  message(FATAL_ERROR "no warning patterns read from ${LIST}")
+endif()
 list(LENGTH warnings n)
 set(bad "")
 foreach(w IN LISTS warnings)

@@ -3,7 +3,7 @@
 # QUIRKS.md (what-if corrections) by running every vlmfig-legacy-alt-* build
 # of the port on a few cases.  Usage: variant_effects.sh BUILD_DIR/bin
 set -euo pipefail
-bin=${1:?usage: variant_effects.sh BUILD_DIR/bin}
+bin=$(cd "${1:?usage: variant_effects.sh BUILD_DIR/bin}" && pwd)   # absolute: runs cd
 here=$(cd "$(dirname "$0")" && pwd)
 cases=$here/../../tests/legacy/cases
 work=$(mktemp -d)
@@ -32,7 +32,12 @@ run() {  # exe case -> "CL CM Kp Kv"
   local d=$work/$1_$2
   mkdir -p "$d"
   printf '%s\n' "${nml[$2]}" > "$d/case.nml"
-  (cd "$d" && "$bin/$1" case.nml > stdout.txt 2> stderr.txt) || { echo "failed failed failed failed"; return; }
+  if ! (cd "$d" && "$bin/$1" case.nml > stdout.txt 2> stderr.txt); then
+    echo "variant_effects.sh: $1 failed on case $2: $(tail -n 3 "$d/stderr.txt")" >&2
+    echo "$1" >> "$work/failures"
+    echo "failed failed failed failed"
+    return
+  fi
   echo "$(get "$d/result.txt" CL) $(get "$d/result.txt" CM) $(get "$d/result.txt" Kp) $(get "$d/result.txt" Kv)"
 }
 echo "| build | case | CL | CM | Kp | Kv | CL (chosen) | CM (chosen) | Kp (chosen) | Kv (chosen) |"
@@ -45,3 +50,7 @@ for exe in $(cd "$bin" && ls vlmfig-legacy-alt-* | sort); do
     echo "| ${exe#vlmfig-legacy-alt-} | $c | $a1 | $a2 | $a3 | $a4 | $b1 | $b2 | $b3 | $b4 |"
   done
 done
+if [ -s "$work/failures" ]; then
+  echo "variant_effects.sh: $(sort -u "$work/failures" | wc -l) build(s) failed; the table is incomplete" >&2
+  exit 1
+fi

@@ -93,6 +93,11 @@ add_alt_reading(vec2r-ii
 add_alt_reading(found-dabs
   "(CRAN(1)-CORE) .LT. .0000001"
   "DABS(CRAN(1)-CORE) .LT. .0000001")
+# A5: VPITCH's strip station read as printed, YCP(I,J) with the COMMON I
+#     (= NSPAN at the call) instead of YCP(1,J) as VORTEX has it.
+add_alt_reading(vpitch-ycp-i
+  "      CORE=YCP(1,J)\n      CALL FOUND\n      CONVRT=DCOS(ALPHA)/DSIN(XWEE)\n      TEMVIT"
+  "      CORE=YCP(I,J)\n      CALL FOUND\n      CONVRT=DCOS(ALPHA)/DSIN(XWEE)\n      TEMVIT")
 # A4: LOT = 5 of FLAPTE takes XTER(1), as the scan shows, not XTER(I).
 add_alt_reading(xter-1
   "      XPOIN=XTER(I)\n      YPOIN=YTER(I)"

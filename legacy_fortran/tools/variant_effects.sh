@@ -25,6 +25,9 @@ nml[oge24flat]=$(base 24 2 0.0 2 "$P54" "$D70" "NLEFL=0, NTEFL=0,")
 nml[ge03a10]=$(base 10 4 0.3 19 "$P54" "$D70" "NLEFL=0, NTEFL=0,")
 nml[ge01a24]=$(base 24 4 0.1 19 "$P54" "$D70" "NLEFL=0, NTEFL=0,")
 nml[flap4x4]=$(base 10 2 0.0 19 "NCHORD=4, NSPAN=4, NWAKE=10, WAKDEL=0.20" "$D70" "$TEF")
+# NSPAN > NCHORD (RESTORATION.md A-5: VPITCH's YCP(I,J) reads an unfilled row)
+nml[oge10n4x6]=$(base 10 2 0.0 19 "NCHORD=4, NSPAN=6, NWAKE=10, WAKDEL=0.20" "$D70" "NLEFL=0, NTEFL=0,")
+nml[oge10n3x6]=$(base 10 2 0.0 19 "NCHORD=3, NSPAN=6, NWAKE=10, WAKDEL=0.20" "$D70" "NLEFL=0, NTEFL=0,")
 nml[crank]=$(base 10 2 0.0 19 "$P54" "LEEDS=2, SWEEP(1)=80.0, SWEEP(2)=60.0, CRAN(1)=0.1, NTREDS=1, TWEEP(1)=0., SPOCK=.20, CT=0.0, CN=0.0," "NLEFL=0, NTEFL=0,")
 
 get() { awk -F= -v k="$2" '$1==k {printf "%.5f", $2}' "$1"; }
@@ -43,7 +46,7 @@ run() {  # exe case -> "CL CM Kp Kv"
 echo "| build | case | CL | CM | Kp | Kv | CL (chosen) | CM (chosen) | Kp (chosen) | Kv (chosen) |"
 echo "|---|---|---|---|---|---|---|---|---|---|"
 for exe in $(cd "$bin" && ls vlmfig-legacy-alt-* | sort); do
-  for c in listed oge10 oge24 oge24flat ge03a10 ge01a24 flap4x4 crank; do
+  for c in listed oge10 oge24 oge24flat ge03a10 ge01a24 flap4x4 crank oge10n4x6 oge10n3x6; do
     read -r a1 a2 a3 a4 <<< "$(run "$exe" "$c")"
     read -r b1 b2 b3 b4 <<< "$(run vlmfig-legacy "$c")"
     [ "$a1 $a2 $a3 $a4" = "$b1 $b2 $b3 $b4" ] && continue   # no effect on this case

@@ -102,6 +102,13 @@ std::vector<XCase> case_matrix() {
   v.push_back({"lattice_10x9_19nodes_flat_a08",
                delta70("alpha_deg = 8.0", "", "chordwise = 10\nspanwise = 9",
                        "model = \"flat\"\nnodes = 19\nnode_spacing = 0.1")});
+  // NSPAN > NCHORD: VPITCH's strip station YCP(1,J) (RESTORATION.md A-5; the
+  // scan's YCP(I,J), with I = NSPAN, would read an unfilled row of YCP here).
+  v.push_back({"nspan_gt_nchord_4x6_oge_a10",
+               delta70("alpha_deg = 10.0", "", "chordwise = 4\nspanwise = 6")});
+  v.push_back({"nspan_gt_nchord_3x6_ge_h02_a16_mx05",
+               delta70("alpha_deg = 16.0\nheight_over_span = 0.2", "", "chordwise = 3\nspanwise = 6") +
+                   "[reference]\nmoment_x = 0.5\n"});
   v.push_back({"wake_5nodes_04_ge_h02_a10",
                delta70("alpha_deg = 10.0\nheight_over_span = 0.2", "", "chordwise = 5\nspanwise = 4",
                        "model = \"relaxed\"\nnodes = 5\nnode_spacing = 0.4")});

@@ -12,10 +12,11 @@ target_compile_definitions(legacy_port_test PRIVATE
   VLMFIG_LEGACY_ALT_WI="$<TARGET_FILE:vlmfig-legacy-alt-wi-node-i>"
   VLMFIG_LEGACY_ALT_VEC2R="$<TARGET_FILE:vlmfig-legacy-alt-vec2r-ii>"
   VLMFIG_LEGACY_ALT_FOUND="$<TARGET_FILE:vlmfig-legacy-alt-found-dabs>"
+  VLMFIG_LEGACY_ALT_VPITCH="$<TARGET_FILE:vlmfig-legacy-alt-vpitch-ycp-i>"
   VLMFIG_LEGACY_CASES="${CMAKE_CURRENT_SOURCE_DIR}/cases")
 add_dependencies(legacy_port_test vlmfig-legacy-listed vlmfig-legacy
   vlmfig-legacy-listed-check vlmfig-legacy-check vlmfig-legacy-alt-wi-node-i
-  vlmfig-legacy-alt-vec2r-ii vlmfig-legacy-alt-found-dabs)
+  vlmfig-legacy-alt-vec2r-ii vlmfig-legacy-alt-found-dabs vlmfig-legacy-alt-vpitch-ycp-i)
 gtest_discover_tests(legacy_port_test
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   PROPERTIES LABELS legacy)

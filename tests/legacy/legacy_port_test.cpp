@@ -297,7 +297,8 @@ TEST(LegacyAlternativeReadings, EachBuildsAndRunsCleanOnTheListedCase) {
   const std::string nml = case_file("listed.nml");
   const LegacyRun chosen = run_legacy(VLMFIG_LEGACY, nml, "alt_chosen");
   ASSERT_EQ(chosen.exit_code, 0);
-  for (const char* exe : {VLMFIG_LEGACY_ALT_WI, VLMFIG_LEGACY_ALT_VEC2R, VLMFIG_LEGACY_ALT_FOUND}) {
+  for (const char* exe : {VLMFIG_LEGACY_ALT_WI, VLMFIG_LEGACY_ALT_VEC2R, VLMFIG_LEGACY_ALT_FOUND,
+                          VLMFIG_LEGACY_ALT_VPITCH}) {
     const LegacyRun alt = run_legacy(exe, nml, "alt");
     expect_clean(alt);
     // Reported, not asserted: the size of each alternative's effect is what
@@ -306,6 +307,34 @@ TEST(LegacyAlternativeReadings, EachBuildsAndRunsCleanOnTheListedCase) {
                 alt.num("CL"), chosen.num("CL"), alt.num("CM"), chosen.num("CM"),
                 alt.num("Kv"), chosen.num("Kv"));
   }
+}
+
+// RESTORATION.md A-5: the scan's VPITCH reads YCP(I,J) with the COMMON I,
+// which is NSPAN when ZWAKEIN calls VPITCH. Every control point of a strip has
+// the strip's y, so for NSPAN <= NCHORD the row NSPAN is the same y as row 1
+// and the two readings give the same bits; for NSPAN > NCHORD the row lies
+// beyond the filled part of YCP (zero in blank COMMON), FOUND puts every
+// strip's vortex force at the apex (ALOSS = 0), and with the moment reference
+// at the apex (CMOM = 0) the vortex moment is exactly zero.
+TEST(LegacyAlternativeReadings, VpitchPrintedReadingMattersOnlyWhenNspanExceedsNchord) {
+  Nml n;  // 70 deg delta, 5 x 4, alpha 10 deg, free air, CMOM = 0
+  const LegacyRun chosen54 = run_legacy(VLMFIG_LEGACY, n.text(), "a5_chosen_5x4");
+  const LegacyRun printed54 = run_legacy(VLMFIG_LEGACY_ALT_VPITCH, n.text(), "a5_printed_5x4");
+  ASSERT_EQ(chosen54.exit_code, 0) << chosen54.stderr_text;
+  ASSERT_EQ(printed54.exit_code, 0) << printed54.stderr_text;
+  EXPECT_EQ(chosen54.result_bytes, printed54.result_bytes);
+
+  n.panel = "NCHORD=4, NSPAN=6, NWAKE=10, WAKDEL=0.20";
+  const LegacyRun chosen = run_legacy(VLMFIG_LEGACY, n.text(), "a5_chosen_4x6");
+  const LegacyRun printed = run_legacy(VLMFIG_LEGACY_ALT_VPITCH, n.text(), "a5_printed_4x6");
+  expect_clean(chosen);
+  expect_clean(printed);
+  EXPECT_EQ(printed.num("CM_vortex"), 0.0);
+  EXPECT_LT(chosen.num("CM_vortex"), 0.0);  // vortex lift aft of the apex: nose-down
+  for (const char* key : {"CL_potential", "CL_vortex", "CM_potential", "Kp", "Kv"})
+    EXPECT_EQ(chosen.str(key), printed.str(key)) << key << ": VPITCH changes only the vortex moment";
+  std::printf("A-5 4 x 6, alpha 10, free air: CM %.6f (YCP(1,J)) vs %.6f (YCP(I,J))\n",
+              chosen.num("CM"), printed.num("CM"));
 }
 
 // ------------------------------------------------------------ LEQT1F shim

@@ -134,7 +134,7 @@ TEST(LegacyListedCase, OutReportCarriesTheResultFields) {
   const LegacyRun r = run_legacy(VLMFIG_LEGACY_LISTED, "", "listed_out");
   ASSERT_EQ(r.exit_code, 0);
   const std::vector<std::pair<std::string, std::string>> fields = {
-      {"ANGLE OF ATTACK", "alpha_deg"},         {"ASPECT RATIO", "aspect_ratio"},
+      {"ANGLE OF ATTACK", "alpha_deg"},
       {"POTENTIAL LIFT COEFFICIENT", "CL_potential"}, {"VORTEX LIFT COEFFICIENT", "CL_vortex"},
       {"TOTAL LIFT COEFFICIENT", "CL"},         {"POTENTIAL PITCHING MOMENT", "CM_potential"},
       {"VORTEX PITCHING MOMENT", "CM_vortex"},  {"TOTAL PITCHING MOMENT", "CM"},
@@ -145,6 +145,15 @@ TEST(LegacyListedCase, OutReportCarriesTheResultFields) {
     const double printed = std::stod(r.out_report.substr(pos + label.size()));
     EXPECT_NEAR(printed, r.num(key), kOutPrintTol) << label;
   }
+  // QUIRKS.md Q21: OUT prints its own, never assigned AR (GEOM's AR is a
+  // local of GEOM), zero as in the 1990 static storage; the aspect ratio
+  // itself is in the result file.
+  const std::string label = "ASPECT RATIO";
+  const auto pos = r.out_report.find(label);
+  ASSERT_NE(pos, std::string::npos);
+  EXPECT_EQ(std::stod(r.out_report.substr(pos + label.size())), 0.0);
+  const double t = std::tan(deg(20.0));  // 70 deg delta: semispan = tan 20 deg, A = 4 tan 20 deg
+  EXPECT_NEAR(r.num("aspect_ratio"), 4.0 * t, kGeometryRelTol * 4.0 * t);
 }
 
 // ------------------------------------------------- sanity (not validation!)

@@ -60,23 +60,30 @@ std::pair<CLI::App*, Runner> add_variants(CLI::App& app, const Context&) {
   return {variants, [doc_path] {
             try {
               const std::string table = vlmfig::variant_effect_table();
+              const std::string sens = vlmfig::wake_sensitivity_table();
               if (doc_path->empty()) {
-                std::cout << table;
+                std::cout << table << "\n" << sens;
                 return 0;
               }
               std::ifstream in(*doc_path, std::ios::binary);
               std::ostringstream ss;
               ss << in.rdbuf();
-              const std::string doc = ss.str();
-              const auto b = doc.find(vlmfig::kVariantTableBegin), e = doc.find(vlmfig::kVariantTableEnd);
-              if (!in || b == std::string::npos || e == std::string::npos || e < b) {
+              std::string doc = ss.str();
+              auto replace = [&](std::string_view begin, std::string_view end, const std::string& body) {
+                const auto b = doc.find(begin), e = doc.find(end);
+                if (!in || b == std::string::npos || e == std::string::npos || e < b) return false;
+                doc = doc.substr(0, b + begin.size()) + "\n" + body + doc.substr(e);
+                return true;
+              };
+              if (!replace(vlmfig::kVariantTableBegin, vlmfig::kVariantTableEnd, table) ||
+                  !replace(vlmfig::kWakeSensitivityBegin, vlmfig::kWakeSensitivityEnd, sens)) {
                 std::cerr << "vlmfig variants: " << *doc_path << " lacks the markers " << vlmfig::kVariantTableBegin
-                          << " ... " << vlmfig::kVariantTableEnd << "\n";
+                          << " ... " << vlmfig::kVariantTableEnd << " or " << vlmfig::kWakeSensitivityBegin << " ... "
+                          << vlmfig::kWakeSensitivityEnd << "\n";
                 return 2;
               }
-              const std::string head = doc.substr(0, b + vlmfig::kVariantTableBegin.size());
               Output out(*doc_path);
-              out.commit(head + "\n" + table + doc.substr(e));
+              out.commit(doc);
               return 0;
             } catch (const OutputError& e) {
               std::cerr << "vlmfig: " << e.what() << "\n";

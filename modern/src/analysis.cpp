@@ -108,7 +108,9 @@ PointSolution solve_point(const Case& c, const OperatingPoint& op, Factorization
   PointSolution s;
   s.planform = planform_of(c);
   const PlanformGeometry& g = s.planform;
-  s.lattice = build_lattice(g, c.lattice);
+  LatticeOptions lattice_options = c.lattice;
+  lattice_options.glauert_midpoint_control = m.cosine_control_points_glauert;
+  s.lattice = build_lattice(g, lattice_options);
   apply_surface(s.lattice, g, c.surface);  // ZWINGIN + SLOPE: camber and twist, before the flaps
   std::vector<FlapInput> flaps;
   for (std::size_t f = 0; f < c.flaps.size(); ++f) {
@@ -153,7 +155,7 @@ PointSolution solve_point(const Case& c, const OperatingPoint& op, Factorization
   const WakeClosure closure{m.wake_semi_infinite,
                             chord_plane && m.wake_semi_infinite ? Vec3{1.0, 0.0, 0.0}
                                                                 : Vec3{std::cos(alpha), 0.0, std::sin(alpha)}};
-  const double wakdel = c.wake.node_spacing / cr;
+  const double wakdel = wake_node_spacing(c) / cr;
   s.wake = make_flat_wake(lat, c.wake.nodes, wakdel, m.flat_wake_along_freestream ? std::tan(alpha) : 0.0);
 
   // CNDNS2: DELTS = atan(DZDX); DELTD is zero for the first assembly (legacy).
@@ -163,7 +165,7 @@ PointSolution solve_point(const Case& c, const OperatingPoint& op, Factorization
   const Eigen::VectorXd rhs = right_hand_side(slopes, alpha, di);
 
   // NCMAX: the listing's 19 = 2 * 10 - 1; a flat wake stops at NCOUNT = 2.
-  const int ncmax = c.wake.model == WakeModel::flat ? 2 : 2 * c.wake.max_iterations - 1;
+  const int ncmax = c.wake.model == WakeModel::flat ? 2 : 2 * wake_max_iterations(c) - 1;
   // COD = (PI/180.0)*.01 with a default-REAL literal.
   const double cod = (kPi / 180.0) * static_cast<double>(static_cast<float>(c.wake.tolerance_deg));
   WakeRelaxer relaxer(lat.nspan, c.wake.nodes, cod);
@@ -178,17 +180,21 @@ PointSolution solve_point(const Case& c, const OperatingPoint& op, Factorization
   const bool fast = m.variant == Variant::reference;
   std::optional<FastInfluence> fast_assembler;
   Eigen::MatrixXd a_fast;
-  const double core = m.wake_vortex_core ? kWakeCoreRadius : 0.0;
+  const double core = m.wake_vortex_core ? c.wake.core_radius : 0.0;  // root chords
+  // Model::kernel_cutoffs_relative (Q23): scale-free kernel cut-offs.
+  const KernelCutoffs influence_cut = m.kernel_cutoffs_relative ? kRelativeCutoffs : kInfluenceCutoffs;
+  const KernelCutoffs wake_cut = m.kernel_cutoffs_relative ? kRelativeCutoffs : kWakeCutoffs;
   PhaseTimes& times = s.times;
   auto stations = [&](const Wake& w, const Eigen::VectorXd& gam) {
     PhaseTimer t(times.wake_velocities_s);
-    return fast ? station_velocities_fast(lat, w, images, gam, m.wake_velocity_all_bound_vortices, closure, core)
+    return fast ? station_velocities_fast(lat, w, images, gam, m.wake_velocity_all_bound_vortices, closure, core,
+                                          wake_cut)
                 : station_velocities(lat, w, images, gam, m.wake_velocity_all_bound_vortices, closure);
   };
   auto induced_by = [&](const ImageSet& set, const Wake& w, const Eigen::VectorXd& gam, std::span<const Vec3> pts,
                         std::span<const int> ex) {
     PhaseTimer t(times.loads_s);
-    return fast ? induced_velocities_fast(lat, w, set, gam, closure, pts, ex)
+    return fast ? induced_velocities_fast(lat, w, set, gam, closure, pts, ex, wake_cut)
                 : induced_velocities(lat, w, set, gam, closure, pts, ex);
   };
   auto induced = [&](const Wake& w, const Eigen::VectorXd& gam, std::span<const Vec3> pts, std::span<const int> ex) {
@@ -207,7 +213,7 @@ PointSolution solve_point(const Case& c, const OperatingPoint& op, Factorization
     DenseSolver& target = reusable ? cache->add(op.flap_deflections_deg).solver : local_solver;
     {
       PhaseTimer t(times.factorisation_s);
-      const SolveStatus fs = target.factorize(a);
+      const SolveStatus fs = target.factorize(a, fast);  // the reference equilibrates (solver.hpp)
       if (!fs.ok) throw AnalysisError("solve at NCOUNT " + std::to_string(ncount) + ": " + fs.message);
       s.rcond = fs.rcond;
     }
@@ -228,7 +234,7 @@ PointSolution solve_point(const Case& c, const OperatingPoint& op, Factorization
       {
         PhaseTimer t(times.influence_s);
         if (!fast_assembler || !fast_assembler->matches(deltd)) {
-          fast_assembler.emplace(lat, images, deltd, di);
+          fast_assembler.emplace(lat, images, deltd, di, influence_cut);
           local_solver = DenseSolver{};  // new normals: factor again
         }
         fast_assembler->matrix(s.wake, closure, a_fast);
@@ -275,8 +281,8 @@ PointSolution solve_point(const Case& c, const OperatingPoint& op, Factorization
     const bool check = ncount < ncmax;
     double max_angle = 0.0;
     // The loads belong to the wake gamma was solved with (before this move).
-    const bool ground_force = m.potential_force_near_field && images.ground.has_value();
-    const bool near_field = m.suction_from_near_field_thrust || ground_force;
+    const bool full_force = m.potential_force_near_field;
+    const bool near_field = m.suction_from_near_field_thrust || full_force;
     const Wake solved_wake = near_field ? s.wake : Wake{};
     bool done = false;
     {
@@ -292,7 +298,6 @@ PointSolution solve_point(const Case& c, const OperatingPoint& op, Factorization
       std::vector<Vec3> le_points;
       std::vector<int> le_strip;
       std::vector<Vec3> bound_velocity;  // induced at the bound-vortex midpoints
-      std::vector<Vec3> ground_velocity;  // the part of it induced by the ground images
       if (near_field) {
         // Midpoints of the bound vortices (the Kutta-Joukowski force points).
         for (std::size_t q = 0; q < lat.size(); ++q) {
@@ -300,15 +305,6 @@ PointSolution solve_point(const Case& c, const OperatingPoint& op, Factorization
           le_strip.push_back(-1);
         }
         bound_velocity = induced(solved_wake, s.gamma, le_points, le_strip);
-        if (ground_force) {
-          // Model::potential_force_near_field: velocity of the ground images
-          // alone = all - (real wing and wake with the left mirror).
-          ImageSet free_air = images;
-          free_air.ground.reset();
-          ground_velocity = induced_by(free_air, solved_wake, s.gamma, le_points, le_strip);
-          for (std::size_t q = 0; q < ground_velocity.size(); ++q)
-            ground_velocity[q] = bound_velocity[q] - ground_velocity[q];
-        }
       }
       if (m.suction_from_near_field_thrust) {
         wi = mean_strip_downwash(lat, s.gamma, bound_velocity);
@@ -330,7 +326,7 @@ PointSolution solve_point(const Case& c, const OperatingPoint& op, Factorization
           unit->gamma = Eigen::VectorXd();
           us = local_solver.refine(a_fast, drhs, unit->gamma, steps);
           if (!us.ok) {
-            us = local_solver.factorize(a_fast);
+            us = local_solver.factorize(a_fast, true);
             if (us.ok) us = local_solver.solve(drhs, unit->gamma);
           }
         } else {
@@ -349,9 +345,9 @@ PointSolution solve_point(const Case& c, const OperatingPoint& op, Factorization
       {
         PhaseTimer t(times.loads_s);
         s.loads = compute_loads(lat, g, s.gamma, wi, alpha, ref, m, unit ? &*unit : nullptr,
-                                ground_force ? std::span<const Vec3>(ground_velocity) : std::span<const Vec3>());
+                                full_force ? std::span<const Vec3>(bound_velocity) : std::span<const Vec3>());
       }
-      s.wake_record = {c.wake.model, ncount / 2, done, max_angle * 180.0 / kPi};
+      s.wake_record = {c.wake.model, ncount / 2, done, max_angle * 180.0 / kPi, relaxer.ground_safeguard_nodes()};
       for (double v : {s.loads.CL, s.loads.CM, s.loads.Kp, s.loads.Kv})
         if (!std::isfinite(v)) throw AnalysisError("non-finite load coefficient");
       return s;

@@ -277,12 +277,14 @@ std::vector<ValidationIssue> validate(const Case& c) {
   }
 
   if (c.wake.nodes < 1) bad("wake.nodes", num(static_cast<long long>(c.wake.nodes)), "must be >= 1");
-  if (!(c.wake.node_spacing > 0.0) || !finite(c.wake.node_spacing))
-    bad("wake.node_spacing", num(c.wake.node_spacing), "must be finite and > 0");
+  if (c.wake.node_spacing && (!(*c.wake.node_spacing > 0.0) || !finite(*c.wake.node_spacing)))
+    bad("wake.node_spacing", num(*c.wake.node_spacing), "must be finite and > 0");
   if (!(c.wake.tolerance_deg > 0.0) || !finite(c.wake.tolerance_deg))
     bad("wake.tolerance_deg", num(c.wake.tolerance_deg), "must be finite and > 0");
-  if (c.wake.max_iterations < 1)
-    bad("wake.max_iterations", num(static_cast<long long>(c.wake.max_iterations)), "must be >= 1");
+  if (!(c.wake.core_radius > 0.0 && c.wake.core_radius < 1.0))
+    bad("wake.core_radius", num(c.wake.core_radius), "must be within (0, 1) root chords");
+  if (c.wake.max_iterations && *c.wake.max_iterations < 1)
+    bad("wake.max_iterations", num(static_cast<long long>(*c.wake.max_iterations)), "must be >= 1");
 
   if (c.flight.alpha_deg.empty()) bad("flight.alpha_deg", "[]", "needs at least one value");
   for (std::size_t i = 0; i < c.flight.alpha_deg.size(); ++i) {
@@ -344,6 +346,17 @@ std::vector<ValidationIssue> validate(const Case& c) {
     if (c.model.*(s.member) && !s.implemented_when_true)
       bad("model." + std::string(s.key), "true", "is not yet implemented (only false is accepted)");
   return out;
+}
+
+int wake_max_iterations(const Case& c) noexcept {
+  if (c.wake.max_iterations) return *c.wake.max_iterations;
+  return c.model.variant == Variant::legacy ? kLegacyWakeMaxIterations : kReferenceWakeMaxIterations;
+}
+
+double wake_node_spacing(const Case& c) noexcept {
+  if (c.wake.node_spacing) return *c.wake.node_spacing;
+  return (c.model.variant == Variant::legacy ? kLegacyWakeNodeSpacing : kReferenceWakeNodeSpacing) *
+         c.planform.root_chord;
 }
 
 std::vector<OperatingPoint> operating_points(const Case& c) {

@@ -400,8 +400,8 @@ Vec3 system_velocity(const VortexSystem& s, Vec3 p, KernelCutoffs cut, double co
 }
 
 FastInfluence::FastInfluence(const Lattice& lat, const ImageSet& images, std::span<const double> deltd,
-                             double dihedral_rad)
-    : lat_(&lat), images_(images), deltd_(deltd.begin(), deltd.end()) {
+                             double dihedral_rad, KernelCutoffs cut)
+    : lat_(&lat), images_(images), deltd_(deltd.begin(), deltd.end()), cut_(cut) {
   const std::size_t n = lat.size();
   const int nc = lat.nchord, ns = lat.nspan;
   const std::size_t ni = images.count();
@@ -435,7 +435,7 @@ FastInfluence::FastInfluence(const Lattice& lat, const ImageSet& images, std::sp
     for (std::size_t r = t * kPointTile; r < std::min(n, (t + 1) * kPointTile); ++r) {
       const Vec3 p = lat.control[r];
       const Vec3 nr = normals_[r];
-      batch_each(b, i * per_strip, (i + 1) * per_strip, p, kInfluenceCutoffs, each);
+      batch_each(b, i * per_strip, (i + 1) * per_strip, p, cut_, each);
       for (std::size_t m = ncs; m-- > 0;) {
         suf_l[m] = suf_l[m + 1] + imaged((ncs + m) * ni);
         suf_r[m] = suf_r[m + 1] + imaged((2 * ncs + m) * ni);
@@ -490,10 +490,10 @@ void FastInfluence::matrix(const Wake& wake, const WakeClosure& closure, Eigen::
     const Vec3 p = lat.control[r];
     const Vec3 nr = normals_[r];
     {
-      Vec3 v = batch_velocity(b, begin[u], begin[u + 1], p, kInfluenceCutoffs);
+      Vec3 v = batch_velocity(b, begin[u], begin[u + 1], p, cut_);
       for (std::size_t j = clos_begin[u]; j < clos_begin[u + 1]; ++j)
-        v += clos.closure_g[j] * semi_infinite_velocity_cored(clos.closure_start[j], clos.closure_dir[j], p,
-                                                              kInfluenceCutoffs, 0.0);
+        v += clos.closure_g[j] *
+             semi_infinite_velocity_cored(clos.closure_start[j], clos.closure_dir[j], p, cut_, 0.0);
       const double vn = dot(nr, v);
       for (const auto& [i, sign] : lines[u].carriers)
         w(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(i)) += sign * vn;
@@ -507,7 +507,7 @@ void FastInfluence::matrix(const Wake& wake, const WakeClosure& closure, Eigen::
 
 StationVelocities station_velocities_fast(const Lattice& lat, const Wake& wake, const ImageSet& images,
                                           const Eigen::VectorXd& gamma, bool all_bound_vortices,
-                                          const WakeClosure& closure, double core_radius) {
+                                          const WakeClosure& closure, double core_radius, KernelCutoffs cut) {
   const int ns = lat.nspan;
   const std::size_t nw = wake.left.empty() ? 0 : wake.left[0].nodes.size() - 1;
   const VortexSystem sys = make_vortex_system(lat, wake, images, gamma, all_bound_vortices, closure);
@@ -523,22 +523,23 @@ StationVelocities station_velocities_fast(const Lattice& lat, const Wake& wake, 
     const WakeLine& line = j < static_cast<std::size_t>(ns) ? wake.left[j] : wake.right[static_cast<std::size_t>(ns - 1)];
     pts[q] = l == 0 ? line.te : line.nodes[l - 1];
   }
-  const std::vector<Vec3> v = system_velocities(sys, pts, kWakeCutoffs, core_radius * core_radius);
+  const std::vector<Vec3> v = system_velocities(sys, pts, cut, core_radius * core_radius);
   for (std::size_t q = 0; q < flat.size(); ++q) out[flat[q].first][flat[q].second] = v[q];
   return out;
 }
 
 std::vector<Vec3> induced_velocities_fast(const Lattice& lat, const Wake& wake, const ImageSet& images,
                                           const Eigen::VectorXd& gamma, const WakeClosure& closure,
-                                          std::span<const Vec3> points, std::span<const int> exclude_strip) {
+                                          std::span<const Vec3> points, std::span<const int> exclude_strip,
+                                          KernelCutoffs cut) {
   const VortexSystem sys = make_vortex_system(lat, wake, images, gamma, true, closure);
-  std::vector<Vec3> out = system_velocities(sys, std::vector<Vec3>(points.begin(), points.end()), kWakeCutoffs, 0.0);
+  std::vector<Vec3> out = system_velocities(sys, std::vector<Vec3>(points.begin(), points.end()), cut, 0.0);
   for (std::size_t q = 0; q < points.size(); ++q) {
     Vec3& v = out[q];
     const int skip = q < exclude_strip.size() ? exclude_strip[q] : -1;
     if (skip >= 0 && skip < lat.nspan) {
       const std::size_t si = static_cast<std::size_t>(skip);
-      v -= batch_velocity(sys.segments, sys.bound_begin[si], sys.bound_begin[si + 1], points[q], kWakeCutoffs);
+      v -= batch_velocity(sys.segments, sys.bound_begin[si], sys.bound_begin[si + 1], points[q], cut);
     }
   }
   return out;

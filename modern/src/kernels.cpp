@@ -24,12 +24,14 @@ Vec3 segment_velocity(const Segment& s, Vec3 p, KernelCutoffs cut) noexcept {
   const double r2mag = magnitude(r2);
   const double rcmag = magnitude(rc);
   // FACTOR
-  if (!(rcmag > cut.cross)) return {};
+  const double r0mag = cut.relative ? magnitude(r0) : 1.0;
+  if (!(rcmag > (cut.relative ? cut.cross * r1mag * r2mag : cut.cross))) return {};
   const double rc2 = rcmag * rcmag;
   const Vec3 fac1{rc.x / rc2, rc.y / rc2, rc.z / rc2};
   double fac2 = 0.0;
-  if (std::fabs(r1mag) > cut.radius) fac2 = dot(r0, r1) / r1mag;
-  if (std::fabs(r2mag) > cut.radius) fac2 = fac2 - dot(r0, r2) / r2mag;
+  const double rad = cut.relative ? cut.radius * r0mag : cut.radius;
+  if (std::fabs(r1mag) > rad) fac2 = dot(r0, r1) / r1mag;
+  if (std::fabs(r2mag) > rad) fac2 = fac2 - dot(r0, r2) / r2mag;
   const double pi = std::numbers::pi;
   return {0.25 * fac2 * fac1.x / pi, 0.25 * fac2 * fac1.y / pi, 0.25 * fac2 * fac1.z / pi};
 }
@@ -41,10 +43,10 @@ Vec3 semi_infinite_velocity(Vec3 start, Vec3 dir, Vec3 p, KernelCutoffs cut) noe
   const Vec3 r1 = p - start;
   const Vec3 c = cross(dir, r1);
   const double cmag = magnitude(c);
-  if (!(cmag > cut.cross)) return {};
   const double r1mag = magnitude(r1);
+  if (!(cmag > (cut.relative ? cut.cross * r1mag : cut.cross))) return {};
   double f = 1.0;
-  if (r1mag > cut.radius) f += dot(dir, r1) / r1mag;
+  if (r1mag > (cut.relative ? 0.0 : cut.radius)) f += dot(dir, r1) / r1mag;
   const double k = 0.25 * f / (std::numbers::pi * cmag * cmag);
   return k * c;
 }
@@ -74,7 +76,7 @@ namespace {
 Vec3 batch_kernel(const double* __restrict ax, const double* __restrict ay, const double* __restrict az,
                   const double* __restrict bx, const double* __restrict by, const double* __restrict bz,
                   const double* __restrict g, std::size_t n, double px, double py, double pz, double radius,
-                  double cross2, double core2) noexcept {
+                  double cross2, double core2, bool relative) noexcept {
   double vx = 0.0, vy = 0.0, vz = 0.0;
   for (std::size_t j = 0; j < n; ++j) {
     const double r0x = bx[j] - ax[j], r0y = by[j] - ay[j], r0z = bz[j] - az[j];
@@ -84,12 +86,15 @@ Vec3 batch_kernel(const double* __restrict ax, const double* __restrict ay, cons
     const double cy = r2x * r1z - r1x * r2z;
     const double cz = r1x * r2y - r2x * r1y;
     const double c2 = cx * cx + cy * cy + cz * cz;
-    if (!(c2 > cross2)) continue;
-    const double r1m = std::sqrt(r1x * r1x + r1y * r1y + r1z * r1z);
-    const double r2m = std::sqrt(r2x * r2x + r2y * r2y + r2z * r2z);
+    const double r1s = r1x * r1x + r1y * r1y + r1z * r1z;
+    const double r2s = r2x * r2x + r2y * r2y + r2z * r2z;
+    if (!(c2 > (relative ? cross2 * r1s * r2s : cross2))) continue;
+    const double r1m = std::sqrt(r1s);
+    const double r2m = std::sqrt(r2s);
+    const double rad = relative ? radius * std::sqrt(r0x * r0x + r0y * r0y + r0z * r0z) : radius;
     double f = 0.0;
-    if (r1m > radius) f = (r0x * r1x + r0y * r1y + r0z * r1z) / r1m;
-    if (r2m > radius) f -= (r0x * r2x + r0y * r2y + r0z * r2z) / r2m;
+    if (r1m > rad) f = (r0x * r1x + r0y * r1y + r0z * r1z) / r1m;
+    if (r2m > rad) f -= (r0x * r2x + r0y * r2y + r0z * r2z) / r2m;
     const double k = g[j] * f / (c2 + core2 * (r0x * r0x + r0y * r0y + r0z * r0z));
     vx += k * cx;
     vy += k * cy;
@@ -112,7 +117,7 @@ __attribute__((target("avx512f"), always_inline)) inline Block block_avx512(
     const double* __restrict ax, const double* __restrict ay, const double* __restrict az,
     const double* __restrict bx, const double* __restrict by, const double* __restrict bz,
     const double* __restrict g, __mmask8 m, __m512d PX, __m512d PY, __m512d PZ, __m512d RAD, __m512d CR2,
-    __m512d CO2) noexcept {
+    __m512d CO2, bool relative) noexcept {
   const __m512d Ax = _mm512_maskz_loadu_pd(m, ax), Ay = _mm512_maskz_loadu_pd(m, ay),
                 Az = _mm512_maskz_loadu_pd(m, az);
   const __m512d Bx = _mm512_maskz_loadu_pd(m, bx), By = _mm512_maskz_loadu_pd(m, by),
@@ -126,16 +131,18 @@ __attribute__((target("avx512f"), always_inline)) inline Block block_avx512(
   const __m512d cz = _mm512_fmsub_pd(r1x, r2y, _mm512_mul_pd(r2x, r1y));
   const __m512d c2 = _mm512_fmadd_pd(cz, cz, _mm512_fmadd_pd(cy, cy, _mm512_mul_pd(cx, cx)));
   const __mmask8 full = static_cast<__mmask8>(0xFF);
-  const __m512d r1m =
-      _mm512_maskz_sqrt_pd(full, _mm512_fmadd_pd(r1z, r1z, _mm512_fmadd_pd(r1y, r1y, _mm512_mul_pd(r1x, r1x))));
-  const __m512d r2m =
-      _mm512_maskz_sqrt_pd(full, _mm512_fmadd_pd(r2z, r2z, _mm512_fmadd_pd(r2y, r2y, _mm512_mul_pd(r2x, r2x))));
+  const __m512d r1s = _mm512_fmadd_pd(r1z, r1z, _mm512_fmadd_pd(r1y, r1y, _mm512_mul_pd(r1x, r1x)));
+  const __m512d r2s = _mm512_fmadd_pd(r2z, r2z, _mm512_fmadd_pd(r2y, r2y, _mm512_mul_pd(r2x, r2x)));
+  const __m512d r1m = _mm512_maskz_sqrt_pd(full, r1s);
+  const __m512d r2m = _mm512_maskz_sqrt_pd(full, r2s);
   const __m512d d1 = _mm512_fmadd_pd(r0z, r1z, _mm512_fmadd_pd(r0y, r1y, _mm512_mul_pd(r0x, r1x)));
   const __m512d d2 = _mm512_fmadd_pd(r0z, r2z, _mm512_fmadd_pd(r0y, r2y, _mm512_mul_pd(r0x, r2x)));
   const __m512d r0s = _mm512_fmadd_pd(r0z, r0z, _mm512_fmadd_pd(r0y, r0y, _mm512_mul_pd(r0x, r0x)));
-  const __mmask8 in1 = _mm512_cmp_pd_mask(r1m, RAD, _CMP_GT_OQ);
-  const __mmask8 in2 = _mm512_cmp_pd_mask(r2m, RAD, _CMP_GT_OQ);
-  const __mmask8 on = static_cast<__mmask8>(_mm512_cmp_pd_mask(c2, CR2, _CMP_GT_OQ) & m);
+  const __m512d rad = relative ? _mm512_mul_pd(RAD, _mm512_maskz_sqrt_pd(full, r0s)) : RAD;
+  const __m512d cr2 = relative ? _mm512_mul_pd(CR2, _mm512_mul_pd(r1s, r2s)) : CR2;
+  const __mmask8 in1 = _mm512_cmp_pd_mask(r1m, rad, _CMP_GT_OQ);
+  const __mmask8 in2 = _mm512_cmp_pd_mask(r2m, rad, _CMP_GT_OQ);
+  const __mmask8 on = static_cast<__mmask8>(_mm512_cmp_pd_mask(c2, cr2, _CMP_GT_OQ) & m);
   const __m512d q1 = _mm512_maskz_div_pd(in1, d1, r1m);
   const __m512d q2 = _mm512_maskz_div_pd(in2, d2, r2m);
   const __m512d k =
@@ -151,13 +158,13 @@ __attribute__((target("avx512f"))) Vec3 batch_kernel_avx512(
     const double* __restrict ax, const double* __restrict ay, const double* __restrict az,
     const double* __restrict bx, const double* __restrict by, const double* __restrict bz,
     const double* __restrict g, std::size_t n, double px, double py, double pz, double radius, double cross2,
-    double core2) noexcept {
+    double core2, bool relative) noexcept {
   const __m512d PX = _mm512_set1_pd(px), PY = _mm512_set1_pd(py), PZ = _mm512_set1_pd(pz);
   const __m512d RAD = _mm512_set1_pd(radius), CR2 = _mm512_set1_pd(cross2), CO2 = _mm512_set1_pd(core2);
   __m512d sx = _mm512_setzero_pd(), sy = _mm512_setzero_pd(), sz = _mm512_setzero_pd();
   for (std::size_t j = 0; j < n; j += 8) {
     const Block b = block_avx512(ax + j, ay + j, az + j, bx + j, by + j, bz + j, g + j, tail_mask(n - j), PX, PY,
-                                 PZ, RAD, CR2, CO2);
+                                 PZ, RAD, CR2, CO2, relative);
     sx = _mm512_add_pd(sx, b.kx);
     sy = _mm512_add_pd(sy, b.ky);
     sz = _mm512_add_pd(sz, b.kz);
@@ -175,13 +182,14 @@ __attribute__((target("avx512f"))) void each_kernel_avx512(
     const double* __restrict ax, const double* __restrict ay, const double* __restrict az,
     const double* __restrict bx, const double* __restrict by, const double* __restrict bz,
     const double* __restrict g, std::size_t n, double px, double py, double pz, double radius, double cross2,
-    double* __restrict ox, double* __restrict oy, double* __restrict oz) noexcept {
+    bool relative, double* __restrict ox, double* __restrict oy, double* __restrict oz) noexcept {
   const __m512d PX = _mm512_set1_pd(px), PY = _mm512_set1_pd(py), PZ = _mm512_set1_pd(pz);
   const __m512d RAD = _mm512_set1_pd(radius), CR2 = _mm512_set1_pd(cross2), CO2 = _mm512_setzero_pd();
   const __m512d S = _mm512_set1_pd(0.25 / std::numbers::pi);
   for (std::size_t j = 0; j < n; j += 8) {
     const __mmask8 m = tail_mask(n - j);
-    const Block b = block_avx512(ax + j, ay + j, az + j, bx + j, by + j, bz + j, g + j, m, PX, PY, PZ, RAD, CR2, CO2);
+    const Block b =
+        block_avx512(ax + j, ay + j, az + j, bx + j, by + j, bz + j, g + j, m, PX, PY, PZ, RAD, CR2, CO2, relative);
     _mm512_mask_storeu_pd(ox + j, m, _mm512_mul_pd(S, b.kx));
     _mm512_mask_storeu_pd(oy + j, m, _mm512_mul_pd(S, b.ky));
     _mm512_mask_storeu_pd(oz + j, m, _mm512_mul_pd(S, b.kz));
@@ -219,12 +227,12 @@ Vec3 batch_velocity(const SegmentBatch& b, std::size_t begin, std::size_t end, V
   if (simd_flag())
     v = batch_kernel_avx512(b.ax.data() + begin, b.ay.data() + begin, b.az.data() + begin, b.bx.data() + begin,
                             b.by.data() + begin, b.bz.data() + begin, b.g.data() + begin, end - begin, p.x, p.y,
-                            p.z, cut.radius, cross2, core2);
+                            p.z, cut.radius, cross2, core2, cut.relative);
   else
 #endif
     v = batch_kernel(b.ax.data() + begin, b.ay.data() + begin, b.az.data() + begin, b.bx.data() + begin,
                      b.by.data() + begin, b.bz.data() + begin, b.g.data() + begin, end - begin, p.x, p.y, p.z,
-                     cut.radius, cross2, core2);
+                     cut.radius, cross2, core2, cut.relative);
   constexpr double inv4pi = 0.25 / std::numbers::pi;
   return {inv4pi * v.x, inv4pi * v.y, inv4pi * v.z};
 }
@@ -243,7 +251,7 @@ void batch_each(const SegmentBatch& b, std::size_t begin, std::size_t end, Vec3 
     oz.resize(n);
     each_kernel_avx512(b.ax.data() + begin, b.ay.data() + begin, b.az.data() + begin, b.bx.data() + begin,
                        b.by.data() + begin, b.bz.data() + begin, b.g.data() + begin, n, p.x, p.y, p.z, cut.radius,
-                       cross2, ox.data(), oy.data(), oz.data());
+                       cross2, cut.relative, ox.data(), oy.data(), oz.data());
     for (std::size_t j = 0; j < n; ++j) out[j] = {ox[j], oy[j], oz[j]};
     return;
   }
@@ -255,10 +263,11 @@ Vec3 semi_infinite_velocity_cored(Vec3 start, Vec3 dir, Vec3 p, KernelCutoffs cu
   const Vec3 r1 = p - start;
   const Vec3 c = cross(dir, r1);
   const double c2 = dot(c, c);
-  if (!(c2 > cut.cross * cut.cross)) return {};
-  const double r1mag = std::sqrt(dot(r1, r1));
+  const double r1s = dot(r1, r1);
+  if (!(c2 > (cut.relative ? cut.cross * cut.cross * r1s : cut.cross * cut.cross))) return {};
+  const double r1mag = std::sqrt(r1s);
   double f = 1.0;
-  if (r1mag > cut.radius) f += dot(dir, r1) / r1mag;
+  if (r1mag > (cut.relative ? 0.0 : cut.radius)) f += dot(dir, r1) / r1mag;
   const double k = 0.25 * f / (std::numbers::pi * (c2 + core2));
   return k * c;
 }

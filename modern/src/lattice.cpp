@@ -22,6 +22,17 @@ Lattice build_lattice(const PlanformGeometry& g, const LatticeOptions& opt) {
   lat.te_right.resize(static_cast<std::size_t>(ns));
   lat.strip_width.resize(static_cast<std::size_t>(ns));
   lat.strip_y.resize(static_cast<std::size_t>(ns));
+  lat.strip_chord.resize(static_cast<std::size_t>(ns));
+  for (int k = 0; k < nc; ++k) {
+    const double a = opt.spacing == Spacing::uniform
+                         ? static_cast<double>(k) / nc
+                         : 0.5 * (1.0 - std::cos(std::numbers::pi * static_cast<double>(k) / static_cast<double>(nc)));
+    const double b = opt.spacing == Spacing::uniform
+                         ? static_cast<double>(k + 1) / nc
+                         : 0.5 * (1.0 - std::cos(std::numbers::pi * static_cast<double>(k + 1) / static_cast<double>(nc)));
+    lat.vortex_chord_fraction.push_back(a + 0.25 * (b - a));
+    lat.control_chord_fraction.push_back(a + 0.75 * (b - a));
+  }
   const double pi = std::numbers::pi;
 
   auto chord_at = [&](double y, double& xlost) {
@@ -66,7 +77,10 @@ Lattice build_lattice(const PlanformGeometry& g, const LatticeOptions& opt) {
         lat.te_left[ii] = {crdl + xlostl, yl, 0.0};
         lat.te_right[ii] = {crdr + xlostr, yr, 0.0};
         lat.strip_width[ii] = dely;
-        if (k == 0) lat.strip_y[ii] = ycp;
+        if (k == 0) {
+          lat.strip_y[ii] = ycp;
+          lat.strip_chord[ii] = crd;
+        }
       }
     }
     return lat;
@@ -86,7 +100,14 @@ Lattice build_lattice(const PlanformGeometry& g, const LatticeOptions& opt) {
     const std::size_t ii = static_cast<std::size_t>(i);
     const double yl = edges[ii];
     const double yr = edges[ii + 1];
-    const double yc = 0.5 * (yl + yr);
+    // Control points at the strip's middle in the cosine (Glauert) angle,
+    // y = s sin(pi/2 (i + 1/2)/N), not at the y-midpoint: near the tip the
+    // strips are O(1/N^2) wide and the two differ by O(1) of a strip, which
+    // cost the lattice its convergence (Kalman, Rodden and Giesing's
+    // semicircle rule for cosine spacing).
+    const double yc = opt.glauert_midpoint_control ? g.semi_span * std::sin(0.5 * pi * (static_cast<double>(i) + 0.5) /
+                                                                            static_cast<double>(ns))
+                                                  : 0.5 * (yl + yr);
     double xlost, xlostl, xlostr;
     const double crd = chord_at(yc, xlost);
     const double crdl = chord_at(yl, xlostl);
@@ -104,6 +125,7 @@ Lattice build_lattice(const PlanformGeometry& g, const LatticeOptions& opt) {
     lat.te_right[ii] = {crdr + xlostr, yr, 0.0};
     lat.strip_width[ii] = yr - yl;
     lat.strip_y[ii] = yc;
+    lat.strip_chord[ii] = crd;
   }
   return lat;
 }

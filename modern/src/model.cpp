@@ -56,8 +56,24 @@ constexpr std::array kSwitches{
     ModelSwitch{"dihedral_in_geometry", &Model::dihedral_in_geometry,
                 "dihedral in the lattice geometry, z += |y| tan(DI) (legacy: normals only)", true},
     ModelSwitch{"potential_force_near_field", &Model::potential_force_near_field,
-                "in ground effect, potential normal force from the Kutta-Joukowski force with the velocity the "
-                "ground images induce at each bound vortex (legacy: free stream only, eq. 2.25)",
+                "one Kutta-Joukowski force per bound vortex, F = Gamma (V_inf + v) x l with the velocity v of "
+                "every vortex and image; normal and chordwise force from it (legacy: free stream only, eq. 2.25)",
+                true},
+    ModelSwitch{"vortex_lift_sign_follows_loading", &Model::vortex_lift_sign_follows_loading,
+                "vortex force on the suction side, with the sign of the leading-edge loading: antisymmetric in "
+                "alpha (legacy: vortex lift positive at either sign of alpha)",
+                true},
+    ModelSwitch{"kernel_cutoffs_relative", &Model::kernel_cutoffs_relative,
+                "Biot-Savart cut-offs relative to the segment (legacy: absolute 1e-8 root chords, which cut the "
+                "influence of panels smaller than about 1e-4 root chords)",
+                true},
+    ModelSwitch{"cosine_control_points_glauert", &Model::cosine_control_points_glauert,
+                "cosine lattice: control points at the strips' Glauert-angle midpoints (before: y-midpoints, "
+                "O(1) of a strip off near the tip)",
+                true},
+    ModelSwitch{"suction_from_leading_edge_singularity", &Model::suction_from_leading_edge_singularity,
+                "suction from the leading-edge singularity, read from the first chordwise vortex of each strip "
+                "(legacy: the strip's whole chordwise force)",
                 true},
 };
 }  // namespace

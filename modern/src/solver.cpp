@@ -7,7 +7,7 @@
 
 namespace vlmfig {
 
-SolveStatus DenseSolver::factorize(const Eigen::MatrixXd& a) {
+SolveStatus DenseSolver::factorize(const Eigen::MatrixXd& a, bool equilibrate) {
   ok_ = false;
   SolveStatus st;
   if (a.rows() != a.cols() || a.rows() == 0) {
@@ -18,7 +18,20 @@ SolveStatus DenseSolver::factorize(const Eigen::MatrixXd& a) {
     st.message = "influence matrix has non-finite entries";
     return st;
   }
-  lu_.compute(a);
+  row_scale_.resize(0);
+  if (equilibrate) {
+    row_scale_ = a.cwiseAbs().rowwise().maxCoeff();
+    for (Eigen::Index i = 0; i < row_scale_.size(); ++i) {
+      if (!(row_scale_(i) > 0.0)) {
+        st.message = "influence matrix is singular (zero row " + std::to_string(i) + ")";
+        return st;
+      }
+      row_scale_(i) = 1.0 / row_scale_(i);
+    }
+    lu_.compute(row_scale_.asDiagonal() * a);
+  } else {
+    lu_.compute(a);
+  }
   const auto& m = lu_.matrixLU();
   for (Eigen::Index i = 0; i < m.rows(); ++i) {
     if (m(i, i) == 0.0) {
@@ -48,7 +61,7 @@ SolveStatus DenseSolver::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) c
     st.message = "right-hand side has the wrong size or non-finite entries";
     return st;
   }
-  x = lu_.solve(rhs);
+  x = row_scale_.size() ? Eigen::VectorXd(lu_.solve(row_scale_.cwiseProduct(rhs))) : Eigen::VectorXd(lu_.solve(rhs));
   if (!x.allFinite()) {
     st.message = "solution is not finite";
     return st;
@@ -66,7 +79,10 @@ SolveStatus DenseSolver::refine(const Eigen::MatrixXd& a, const Eigen::VectorXd&
     st.message = "refine called without a matching factorisation";
     return st;
   }
-  if (x.size() != rhs.size() || !x.allFinite()) x = lu_.solve(rhs);
+  auto lu_solve = [&](const Eigen::VectorXd& b) -> Eigen::VectorXd {
+    return row_scale_.size() ? Eigen::VectorXd(lu_.solve(row_scale_.cwiseProduct(b))) : Eigen::VectorXd(lu_.solve(b));
+  };
+  if (x.size() != rhs.size() || !x.allFinite()) x = lu_solve(rhs);
   const double anorm = a.cwiseAbs().rowwise().sum().maxCoeff();
   const double bnorm = rhs.lpNorm<Eigen::Infinity>();
   double previous = std::numeric_limits<double>::infinity();
@@ -83,7 +99,7 @@ SolveStatus DenseSolver::refine(const Eigen::MatrixXd& a, const Eigen::VectorXd&
       return st;
     }
     previous = eta;
-    x += lu_.solve(r);
+    x += lu_solve(r);
     ++steps;
   }
   st.ok = true;  // rcond: not estimated here (it is the factorised matrix's)

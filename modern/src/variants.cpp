@@ -1,7 +1,9 @@
 // variants.cpp - see variants.hpp.
 #include "vlmfig/variants.hpp"
 
+#include <cmath>
 #include <cstdio>
+#include <optional>
 #include <vector>
 
 #include "vlmfig/analysis.hpp"
@@ -63,6 +65,55 @@ std::string variant_effect_table() {
     t += "| reference, `" + std::string(s.key) + " = false` |" + cells(m) + "\n";
   }
   t += "| **legacy** (1990 program) |" + cells(model_preset(Variant::legacy)) + "\n";
+  return t;
+}
+
+std::string wake_sensitivity_table() {
+  struct Setting {
+    const char* what;
+    double core, spacing, length;
+  };
+  const Setting base{"baseline (reference defaults)", 0.05, 0.2, 2.0};
+  const std::vector<Setting> rows{base,
+                                  {"core radius 0.025", 0.025, 0.2, 2.0},
+                                  {"core radius 0.1", 0.1, 0.2, 2.0},
+                                  {"node spacing 0.1", 0.05, 0.1, 2.0},
+                                  {"node spacing 0.4", 0.05, 0.4, 2.0},
+                                  {"wake length 1", 0.05, 0.2, 1.0},
+                                  {"wake length 4", 0.05, 0.2, 4.0}};
+  std::string t;
+  t += "| setting | core | spacing | length | CL_p(0.1)/CL_p(free) - 1 | CL (h/b 0.1) | CM (h/b 0.1) | "
+       "iterations (0.1 / free) | converged | residual deg | safeguard nodes |\n";
+  t += "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  auto run = [](const Setting& s, std::optional<double> h, bool flat) {
+    Case c;
+    c.title = "wake sensitivity";
+    c.lattice = {20, 20, Spacing::cosine};
+    c.wake.model = flat ? WakeModel::flat : WakeModel::relaxed;
+    c.wake.core_radius = s.core;
+    c.wake.node_spacing = s.spacing;
+    c.wake.nodes = static_cast<int>(std::lround(s.length / s.spacing));
+    c.flight.alpha_deg = {20.0};
+    if (h) c.flight.height_over_span = {*h};
+    return solve_point(c, operating_points(c).at(0));
+  };
+  {
+    const PointSolution g = run(base, 0.1, true), f = run(base, std::nullopt, true);
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "| flat wake (for comparison) | - | 0.2 | 2 | %.4f | %.4f | %.4f | - | - | - | - |\n",
+                  g.loads.CL_potential / f.loads.CL_potential - 1.0, g.loads.CL, g.loads.CM);
+    t += buf;
+  }
+  for (const Setting& s : rows) {
+    const PointSolution g = run(s, 0.1, false), f = run(s, std::nullopt, false);
+    char buf[320];
+    std::snprintf(buf, sizeof buf, "| %s | %.3g | %.3g | %.3g | %.4f | %.4f | %.4f | %d / %d | %s / %s | %.2g / %.2g | %d |\n",
+                  s.what, s.core, s.spacing, s.length, g.loads.CL_potential / f.loads.CL_potential - 1.0, g.loads.CL,
+                  g.loads.CM, g.wake_record.iterations, f.wake_record.iterations, g.wake_record.converged ? "yes" : "NO",
+                  f.wake_record.converged ? "yes" : "NO", g.wake_record.residual_deg, f.wake_record.residual_deg,
+                  g.wake_record.ground_safeguard_nodes);
+    t += buf;
+  }
   return t;
 }
 

@@ -43,7 +43,7 @@ double mag(Vec3 v) { return std::pow(v.x * v.x + v.y * v.y + v.z * v.z, .5); }
 // One side of ZWAKEIN for node k (1-based) of `line`; returns the angle.
 double move_node(WakeLine& line, int k, Vec3 induced,
                  double alpha, double wakdel, bool traced, const std::vector<Vec3>& old,
-                 const TraceOptions& opt) {
+                 const TraceOptions& opt, int& held) {
   const std::size_t kk = static_cast<std::size_t>(k - 1);
   Vec3 vec1;
   if (traced) {
@@ -56,28 +56,28 @@ double move_node(WakeLine& line, int k, Vec3 induced,
   const double v1mag = mag(vec1);
   const double v2mag = mag(vec2);
   vec2 = {vec2.x / v2mag, vec2.y / v2mag, vec2.z / v2mag};
-  // Reference: the angle is measured against the direction the node would
-  // take without under-relaxation, after the ground safeguard (a node held
-  // off the ground cannot align with a velocity pointing into it; at the
-  // fixed point the line no longer moves and its angle is zero).
-  Vec3 measure = vec2;
+  // Reference: the angle is measured against the local velocity direction,
+  // before the ground safeguard: a node the safeguard holds off the ground
+  // is not aligned with the flow, and the wake is not converged while any
+  // is (the holds are counted, WakeConvergence::ground_safeguard_nodes).
+  const Vec3 measure = vec2;
   if (traced && opt.arc_length) {
     const Vec3 prev_new = k == 1 ? line.te : line.nodes[kk - 1];
-    auto safeguarded = [&](Vec3 dir) {
+    bool held_full = false, held_relaxed = false;
+    auto safeguarded = [&](Vec3 dir, bool& was_held) {
       Vec3 target = prev_new + wakdel * dir;
       if (opt.ground) {
         const double hp = height_above_ground(prev_new, *opt.ground);
         const double ht = height_above_ground(target, *opt.ground);
-        if (ht < 0.5 * hp) target += (0.5 * hp - ht) * opt.ground->normal;
+        if (ht < 0.5 * hp) {
+          target += (0.5 * hp - ht) * opt.ground->normal;
+          was_held = true;
+        }
       }
       return target;
     };
-    const Vec3 full = safeguarded(vec2);
-    {
-      const Vec3 d = full - prev_new;
-      const double dm = std::sqrt(dot(d, d));
-      if (dm > 0.0) measure = {d.x / dm, d.y / dm, d.z / dm};
-    }
+    const Vec3 full = safeguarded(vec2, held_full);
+    bool relaxed = false;
     // Under-relaxation of the step DIRECTION (not of the position): the
     // node stays one arc-length step from its moved upstream neighbour, so
     // the traced line keeps its node spacing while its direction turns by
@@ -87,9 +87,13 @@ double move_node(WakeLine& line, int k, Vec3 induced,
       const Vec3 d1{vec1.x / v1mag, vec1.y / v1mag, vec1.z / v1mag};
       const Vec3 d = d1 + opt.relaxation * (vec2 - d1);
       const double dm = std::sqrt(dot(d, d));
-      if (dm > 0.0) target = safeguarded({d.x / dm, d.y / dm, d.z / dm});
+      if (dm > 0.0) {
+        target = safeguarded({d.x / dm, d.y / dm, d.z / dm}, held_relaxed);
+        relaxed = true;
+      }
     }
     line.nodes[kk] = target;
+    if (relaxed ? held_relaxed : held_full) ++held;
   } else if (traced) {
     const Vec3 prev_new = k == 1 ? line.te : line.nodes[kk - 1];
     line.nodes[kk] = {prev_new.x + wakdel, prev_new.y + vec2.y * wakdel / vec2.x,
@@ -108,6 +112,7 @@ double move_node(WakeLine& line, int k, Vec3 induced,
 bool WakeRelaxer::pass(Wake& wake, const StationVelocities& vel, double alpha_rad, bool traced,
                        bool check, double& max_angle_rad, bool all_nodes, const TraceOptions& trace) {
   max_angle_rad = 0.0;
+  held_ = 0;
   bool done = false;
   for (int i = 0; i < nspan_; ++i) {
     const std::size_t ii = static_cast<std::size_t>(i);
@@ -115,9 +120,10 @@ bool WakeRelaxer::pass(Wake& wake, const StationVelocities& vel, double alpha_ra
     const std::vector<Vec3> old_right = wake.right[ii].nodes;
     for (int k = 1; k <= nodes1_; ++k) {
       const std::size_t l = static_cast<std::size_t>(k - 1);  // station point: TE or node k-1
-      const double tl = move_node(wake.left[ii], k, vel[ii][l], alpha_rad, wake.spacing, traced, old_left, trace);
+      const double tl =
+          move_node(wake.left[ii], k, vel[ii][l], alpha_rad, wake.spacing, traced, old_left, trace, held_);
       const double tr =
-          move_node(wake.right[ii], k, vel[ii + 1][l], alpha_rad, wake.spacing, traced, old_right, trace);
+          move_node(wake.right[ii], k, vel[ii + 1][l], alpha_rad, wake.spacing, traced, old_right, trace, held_);
       max_angle_rad = std::max({max_angle_rad, std::fabs(tl), std::fabs(tr)});
       if (!check) continue;
       const std::size_t id = l + static_cast<std::size_t>(nodes1_) * ii;

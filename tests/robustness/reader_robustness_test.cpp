@@ -102,7 +102,7 @@ TEST(WriterRobustness, NonFiniteValueIsAnErrorNotOutput) {
 TEST(WriterRobustness, StripLoadsAreInTheJson) {
   vlmfig::Result r;
   vlmfig::PointResult p;
-  p.loads.strips.push_back({0.1, 0.2, 0.3, 0.01, 1.5, 0.05});
+  p.loads.strips.push_back({0.1, 0.2, 0.3, 0.01, 1.5, 0.05, 0.0, 0.0, 0.0});
   r.points.push_back(p);
   const auto j = nlohmann::json::parse(vlmfig::io::write_json(r));
   ASSERT_EQ(j["points"][0]["strips"].size(), 1u);

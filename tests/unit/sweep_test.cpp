@@ -59,8 +59,8 @@ vlmfig::Result full_sample() {
   p.index = 7;
   p.point = {24.0, 0.1, {10.0, -5.5}};
   p.loads = {1e-300, 2.2250738585072014e-308, 5e-324, -1.5, 1e300, 0.3, 2.5, 3.125, {}};
-  p.loads.strips.push_back({0.05, 0.1, 0.123456789012345678, -0.01, 1.2, 0.02});
-  p.loads.strips.push_back({0.15, 0.1, 0.2, -0.02, 1.3, 0.03});
+  p.loads.strips.push_back({0.05, 0.1, 0.123456789012345678, -0.01, 1.2, 0.02, 0.0, 0.0, 0.0});
+  p.loads.strips.push_back({0.15, 0.1, 0.2, -0.02, 1.3, 0.03, 0.0, 0.0, 0.0});
   p.wake = {vlmfig::WakeModel::relaxed, 10, false, 97.54537571767179};
   vlmfig::Derivatives d;
   d.dCL_dalpha_per_deg = 0.04;

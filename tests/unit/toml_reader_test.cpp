@@ -23,9 +23,11 @@ TEST(TomlReader, DefaultsAreThe1990Programs) {
   EXPECT_EQ(c.lattice.chordwise, 5);  // PANEL.FOR
   EXPECT_EQ(c.lattice.spanwise, 4);
   EXPECT_EQ(c.wake.nodes, 10);
-  EXPECT_EQ(c.wake.node_spacing, 0.2);
+  EXPECT_FALSE(c.wake.node_spacing.has_value());  // unset: the variant default
+  EXPECT_EQ(wake_node_spacing(c), kReferenceWakeNodeSpacing);
   EXPECT_EQ(c.wake.tolerance_deg, 0.01);  // ZWAKEIN COD
-  EXPECT_EQ(c.wake.max_iterations, 10);   // NCOUNT cap 19 -> 10 solves
+  EXPECT_FALSE(c.wake.max_iterations.has_value());  // unset: the variant default
+  EXPECT_EQ(wake_max_iterations(c), kReferenceWakeMaxIterations);
   EXPECT_EQ(c.planform.root_chord, 1.0);
   EXPECT_EQ(c.model.variant, Variant::reference);  // the default variant (docs/variants.md)
   EXPECT_TRUE(c.flight.height_over_span.empty());

@@ -34,7 +34,7 @@ void check_point(int n, double alpha_deg, std::optional<double> h) {
                             (h ? std::to_string(*h) : std::string("free"));
   EXPECT_TRUE(s.wake_record.converged) << where << ": residual " << s.wake_record.residual_deg << " deg after "
                                        << s.wake_record.iterations << " iterations";
-  EXPECT_LE(s.wake_record.iterations, c.wake.max_iterations) << where;
+  EXPECT_LE(s.wake_record.iterations, *c.wake.max_iterations) << where;
   EXPECT_LT(s.wake_record.residual_deg, c.wake.tolerance_deg) << where;
   EXPECT_TRUE(std::isfinite(s.loads.CL)) << where;
   if (!h) return;

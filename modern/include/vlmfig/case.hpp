@@ -47,14 +47,29 @@ struct LatticeOptions {
   int chordwise = 5;  // NCHORD
   int spanwise = 4;   // NSPAN (per half span)
   Spacing spacing = Spacing::uniform;
+  // Cosine spacing: control points at the strip's middle in the Glauert
+  // angle instead of its y-midpoint (set from
+  // Model::cosine_control_points_glauert by the analysis; lattice.cpp).
+  bool glauert_midpoint_control = false;
 };
 
 struct WakeOptions {
   WakeModel model = WakeModel::relaxed;
   int nodes = 10;             // NWAKE (the line has NWAKE+1 nodes)
-  double node_spacing = 0.2;  // WAKDEL, root chords
+  // WAKDEL (case length unit). Unset: the variant's default,
+  // wake_node_spacing(): the listing's 0.2 root chords for legacy, 0.1 for
+  // the reference (docs/variants.md: with 0.2 the traced step is longer
+  // than the trailing edge's height at h/b 0.1, the ground safeguard holds
+  // nodes and the wake cannot converge; 0.1 converges at alpha 10-30 deg,
+  // and 0.05 changes CL by < 0.05 %).
+  std::optional<double> node_spacing;
   double tolerance_deg = 0.01;
-  int max_iterations = 10;  // solves; legacy truncates at NCOUNT = 2*max
+  // Solves at most (legacy truncates at NCOUNT = 2*max). Unset: the
+  // variant's default, wake_max_iterations().
+  std::optional<int> max_iterations;
+  // Vortex-core radius of the wake-node velocities, root chords
+  // (Model::wake_vortex_core; kernels.hpp kWakeCoreRadius).
+  double core_radius = 0.05;
 };
 
 struct FlightOptions {
@@ -109,6 +124,19 @@ std::string describe(const ValidationIssue& issue);
 
 // Shortest text that reads back as v ("0.1", "75", "nan", "inf", "-inf").
 std::string format_number(double v);
+
+// Default cap of the relaxed-wake iteration: the listing's NCMAX = 19 (10
+// solves) for the legacy variant; for the reference variant a safety limit
+// well above what ordinary lattices need (20 x 20 converges in 12, 40 x 40
+// in 24, 80 x 80 in 31 solves), so that reaching it is a loud exception.
+inline constexpr int kLegacyWakeMaxIterations = 10;
+inline constexpr int kReferenceWakeMaxIterations = 60;
+// c.wake.max_iterations, or the variant's default.
+int wake_max_iterations(const Case& c) noexcept;
+inline constexpr double kLegacyWakeNodeSpacing = 0.2;     // root chords (PANEL.FOR WAKDEL)
+inline constexpr double kReferenceWakeNodeSpacing = 0.1;  // root chords
+// c.wake.node_spacing, or the variant's default (times the root chord).
+double wake_node_spacing(const Case& c) noexcept;
 
 // All problems of a case, each naming its key, its value and the rule.
 // Empty = valid. Besides the per-key rules it checks the planform as a whole

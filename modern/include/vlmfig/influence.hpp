@@ -103,7 +103,10 @@ Vec3 system_velocity(const VortexSystem& s, Vec3 p, KernelCutoffs cut, double co
 
 class FastInfluence {
  public:
-  FastInfluence(const Lattice& lat, const ImageSet& images, std::span<const double> deltd, double dihedral_rad);
+  // `cut`: kInfluenceCutoffs (the listing's) or kRelativeCutoffs
+  // (Model::kernel_cutoffs_relative).
+  FastInfluence(const Lattice& lat, const ImageSet& images, std::span<const double> deltd, double dihedral_rad,
+                KernelCutoffs cut = kInfluenceCutoffs);
   // Whether this assembler was built for these normals.
   bool matches(std::span<const double> deltd) const;
   // a is resized to N x N.
@@ -113,16 +116,19 @@ class FastInfluence {
   const Lattice* lat_;
   ImageSet images_;
   std::vector<double> deltd_;
+  KernelCutoffs cut_;
   std::vector<Vec3> normals_;
   Eigen::MatrixXd wing_;  // n_r . (wing part of horseshoe c)
 };
 
 StationVelocities station_velocities_fast(const Lattice& lat, const Wake& wake, const ImageSet& images,
                                           const Eigen::VectorXd& gamma, bool all_bound_vortices,
-                                          const WakeClosure& closure, double core_radius = 0.0);
+                                          const WakeClosure& closure, double core_radius = 0.0,
+                                          KernelCutoffs cut = kWakeCutoffs);
 
 std::vector<Vec3> induced_velocities_fast(const Lattice& lat, const Wake& wake, const ImageSet& images,
                                           const Eigen::VectorXd& gamma, const WakeClosure& closure,
-                                          std::span<const Vec3> points, std::span<const int> exclude_strip);
+                                          std::span<const Vec3> points, std::span<const int> exclude_strip,
+                                          KernelCutoffs cut = kWakeCutoffs);
 
 }  // namespace vlmfig

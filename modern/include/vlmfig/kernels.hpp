@@ -28,16 +28,29 @@ struct Segment {
 struct KernelCutoffs {
   double radius;  // |r1|, |r2| threshold
   double cross;   // |r1 x r2| threshold
+  // false: the listing's absolute thresholds (lengths in root chords).
+  // true (Model::kernel_cutoffs_relative): scale-free thresholds, |r1| <=
+  // radius |r0| and |r1 x r2| <= cross |r1| |r2| (the sine of the angle the
+  // segment subtends; for a semi-infinite vortex |dir x r1| <= cross |r1|),
+  // so that only points on the segment's line (to round-off) are cut off,
+  // however small the panels.
+  bool relative = false;
 };
 
 // The listing's thresholds are default-REAL literals (.000000001 etc.), so
 // their double values are those of the nearest float.
 // Influence-coefficient phase of BIGSUB (NEVEN = 1).
 inline constexpr KernelCutoffs kInfluenceCutoffs{static_cast<double>(1.0e-9f),
-                                                 static_cast<double>(1.0e-8f)};
+                                                 static_cast<double>(1.0e-8f), false};
 // Wake-velocity phase of BIGSUB (NEVEN = 2).
 inline constexpr KernelCutoffs kWakeCutoffs{static_cast<double>(1.0e-7f),
-                                            static_cast<double>(1.0e-8f)};
+                                            static_cast<double>(1.0e-8f), false};
+// Model::kernel_cutoffs_relative: a point within 1e-10 of the segment's
+// length (relative) of its line is on it. Round-off puts a point that is on
+// the line about 1e-16 |p| / |r0| off it: 1e-10 covers panels down to 1e-6
+// root chords, and a genuine neighbour (a control point half a panel from
+// a vortex) subtends an angle of order 1.
+inline constexpr KernelCutoffs kRelativeCutoffs{1.0e-10, 1.0e-10, true};
 
 // Velocity induced at p by a unit-circulation segment.
 Vec3 segment_velocity(const Segment& s, Vec3 p, KernelCutoffs cut) noexcept;

@@ -22,6 +22,14 @@ struct Lattice {
   int nspan = 0;
   std::vector<double> strip_width;  // DELY per strip
   std::vector<double> strip_y;      // YCP(1, J): strip centre
+  std::vector<double> strip_chord;  // streamwise chord at the strip centre
+  // Chordwise positions, as fractions of the local chord from the leading
+  // edge, of the bound vortices and control points (the same on every
+  // strip): the reference suction (loads.hpp) reads the leading-edge
+  // singularity from the first vortex relative to a 2-D flat plate on the
+  // same chordwise lattice.
+  std::vector<double> vortex_chord_fraction;
+  std::vector<double> control_chord_fraction;
   std::vector<Vec3> control;        // XCP, YCP, ZCP
   std::vector<Vec3> left;           // XVLLFT, ...: bound vortex left end
   std::vector<Vec3> right;          // XVLRGT, ...: bound vortex right end

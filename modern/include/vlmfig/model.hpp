@@ -80,13 +80,41 @@ struct Model {
   // the ground-height check.
   bool dihedral_in_geometry = false;
   // Q20. WLIFT/PPITCH (eq. 2.25): the potential normal force of a bound
-  // vortex is Gamma cos(a) per unit span, the free stream only; in ground
-  // effect the ground images slow the flow at the wing and that is lost.
-  // true (ground effect only): the body-z Kutta-Joukowski force
-  // Gamma (V x l)_z / l_y with V the free stream plus the velocity the
-  // ground images induce at the bound-vortex midpoint; Kp, CL_p and CM_p
-  // from it (loads.hpp, docs/variants.md). Free air is unchanged.
+  // vortex is Gamma cos(a) per unit span, the free stream only; the velocity
+  // the wing, its wake and the ground images induce at the bound vortex is
+  // lost (in ground effect the images slow the flow at the wing). true: one
+  // Kutta-Joukowski force per bound vortex, F = Gamma (V_inf + v) x l at its
+  // midpoint, v induced by every vortex and image (self excluded); N and T
+  // from that one F (loads.hpp, docs/variants.md).
   bool potential_force_near_field = false;
+  // Q22. VORTEX (eqs. 2.26-2.27): the suction-analogy force Gamma (sin a -
+  // WI) / sin(XWEE) is positive at either sign of alpha (the 1990 program
+  // ran alpha > 0 only): at negative alpha the vortex lift would still act
+  // upward. true: the vortex force acts on the suction side, with the sign
+  // of the leading-edge loading; CL, CM antisymmetric in alpha.
+  bool vortex_lift_sign_follows_loading = false;
+  // Q6 (second part). VORTEX: the suction is the strip's whole chordwise
+  // force; with a deflected flap that counts the flap's pressure drag as
+  // suction and turns it into vortex lift. true: the suction of the
+  // leading-edge singularity alone, read from the strip's first chordwise
+  // vortex (loads.hpp); overrides suction_from_near_field_thrust.
+  bool suction_from_leading_edge_singularity = false;
+  // Q23. BIGSUB/FACTOR: the Biot-Savart cut-offs are absolute lengths
+  // (|r1 x r2| <= 1e-8, |r1| <= 1e-9 root chords), so a vortex of a panel
+  // smaller than about 1e-4 root chords induces nothing at its own control
+  // point (fine cosine lattices: the tip strips of a pointed delta), and
+  // the matrix turns singular. true: scale-free cut-offs
+  // (kernels.hpp kRelativeCutoffs), only points on a segment's line are cut.
+  bool kernel_cutoffs_relative = false;
+  // Not a quirk of the listing (it has no cosine lattice): the cosine
+  // lattice's control points sit at the strip's y-midpoint, which near the
+  // tip (strips O(1/N^2) wide) is O(1) of a strip away from the Glauert
+  // midpoint y = s sin(pi/2 (i + 1/2)/N) that cosine spacing needs (the
+  // semicircle rule); Kp converged to the uniform lattice's limit five
+  // times more slowly. true: the Glauert midpoint. Also: the reference
+  // factorises the row-equilibrated matrix (solver.hpp), so that rcond
+  // measures the conditioning, not the ratio of the panel sizes.
+  bool cosine_control_points_glauert = false;
 };
 
 Model model_preset(Variant v) noexcept;

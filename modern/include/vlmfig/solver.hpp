@@ -21,7 +21,13 @@ class DenseSolver {
   // Matrices with rcond below this are rejected as numerically singular.
   static constexpr double kMinRcond = 1e-14;
 
-  SolveStatus factorize(const Eigen::MatrixXd& a);
+  // equilibrate: factorise D a with D = diag(1 / max_j |a_ij|) (rows scaled
+  // to unit max norm, LAPACK's DGEEQU row part); solves and refinement apply
+  // D to the right-hand side. The solution is the same up to round-off, and
+  // rcond is that of D a: independent of the panel sizes that scale a
+  // row (a control point's distance to its own vortex). The legacy variant
+  // factorises a itself, as the listing's LEQT1F.
+  SolveStatus factorize(const Eigen::MatrixXd& a, bool equilibrate = false);
   // Solve with the current factorisation; several right-hand sides may be
   // solved against one factorisation.
   SolveStatus solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) const;
@@ -41,6 +47,7 @@ class DenseSolver {
 
  private:
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  Eigen::VectorXd row_scale_;  // D (empty: not equilibrated)
   double rcond_ = 0.0;
   bool ok_ = false;
 };

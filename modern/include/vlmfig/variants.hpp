@@ -20,4 +20,15 @@ inline constexpr std::string_view kVariantTableEnd = "<!-- END variant_effect_ta
 // in free air at alpha 10 and 24 deg (5 x 4, relaxed). Deterministic.
 std::string variant_effect_table();
 
+inline constexpr std::string_view kWakeSensitivityBegin = "<!-- BEGIN wake_sensitivity_table (generated) -->";
+inline constexpr std::string_view kWakeSensitivityEnd = "<!-- END wake_sensitivity_table -->";
+
+// Markdown table: sensitivity of the reference relaxed wake's ground effect
+// on the 70 deg delta (20 x 20 cosine, alpha 20 deg, h/b 0.1 and free air)
+// to the vortex-core radius, the node spacing and the wake length: CL_p
+// ratio h/b 0.1 to free air, CL, CM, iterations, convergence, residual and
+// the nodes the ground safeguard held. Deterministic; about 20 relaxed
+// solves.
+std::string wake_sensitivity_table();
+
 }  // namespace vlmfig

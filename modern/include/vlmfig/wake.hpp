@@ -64,6 +64,11 @@ struct WakeConvergence {
   int iterations = 0;         // number of solves (NCOUNT / 2)
   bool converged = false;
   double residual_deg = 0.0;  // largest node angle of the last pass
+  // Nodes the ground safeguard (TraceOptions::ground) held off the ground
+  // in the last pass: nonzero means the traced streamline would have
+  // crossed the ground within one step; such a node's angle (measured
+  // against the unsafeguarded direction) keeps the wake unconverged.
+  int ground_safeguard_nodes = 0;
 };
 
 std::string_view to_string(WakeModel m) noexcept;
@@ -78,12 +83,15 @@ class WakeRelaxer {
   // all_nodes: Model::wake_convergence_all_nodes.
   bool pass(Wake& wake, const StationVelocities& vel, double alpha_rad, bool traced, bool check,
             double& max_angle_rad, bool all_nodes = false, const TraceOptions& trace = {});
+  // Nodes the ground safeguard moved in the last pass.
+  int ground_safeguard_nodes() const noexcept { return held_; }
 
  private:
   int nspan_;
   int nodes1_;  // NWAKE + 1
   double cod_;
   std::vector<int> nodel_, noder_;
+  int held_ = 0;
 };
 
 }  // namespace vlmfig

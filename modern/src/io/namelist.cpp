@@ -80,7 +80,7 @@ std::string write_namelist(const Case& c, const OperatingPoint& op) {
   const PlanformGeometry g = make_planform(c.planform, c.model);
   std::ostringstream o;
   o << "&PANEL\n NCHORD=" << c.lattice.chordwise << ", NSPAN=" << c.lattice.spanwise << ", NWAKE=" << c.wake.nodes
-    << ", WAKDEL=" << f(c.wake.node_spacing / cr) << "\n/\n";
+    << ", WAKDEL=" << f(wake_node_spacing(c) / cr) << "\n/\n";
   o << "&DATA\n";
   o << " ALPHA=" << f(op.alpha_deg) << ",\n";
   if (op.height_over_span) o << " IGE=4, HOVB=" << f(*op.height_over_span) << ",\n";
@@ -156,7 +156,7 @@ std::string write_namelist(const Case& c, const OperatingPoint& op) {
       << "=" << f(x2) << ", TOUTY" << n << "=" << f(y2) << ", ITEFLEC" << n << "=1, DELTE" << n << "="
       << f(op.flap_deflections_deg[te_idx[j]]) << ",\n";
   }
-  const int ncmax = c.wake.model == WakeModel::flat ? 2 : 2 * c.wake.max_iterations - 1;
+  const int ncmax = c.wake.model == WakeModel::flat ? 2 : 2 * wake_max_iterations(c) - 1;
   o << " NCMAX=" << ncmax << "\n/\n";
   return o.str();
 }

@@ -274,7 +274,7 @@ std::vector<std::string> point_warnings(const PointResult& p, const WakeOptions&
   if (p.wake.model == WakeModel::relaxed && !p.wake.converged) {
     std::ostringstream os;
     os << describe_point(p) << ": relaxed wake not converged in " << p.wake.iterations
-       << " iterations (stopped at wake.max_iterations = " << wake.max_iterations
+       << " iterations (stopped at wake.max_iterations = " << wake.max_iterations.value_or(p.wake.iterations)
        << " before passing the convergence test; residual " << p.wake.residual_deg << " deg, tolerance "
        << wake.tolerance_deg << " deg)";
     w.push_back(os.str());

@@ -175,7 +175,7 @@ void read_lattice(const toml::table& t, LatticeOptions& l) {
 
 void read_wake(const toml::table& t, WakeOptions& w) {
   const std::string s = "wake";
-  check_keys(t, s, {"model", "nodes", "node_spacing", "tolerance_deg", "max_iterations"});
+  check_keys(t, s, {"model", "nodes", "node_spacing", "tolerance_deg", "max_iterations", "core_radius"});
   for (auto&& [k, v] : t) {
     const std::string key = join(s, k.str());
     if (k == "model") {
@@ -187,6 +187,7 @@ void read_wake(const toml::table& t, WakeOptions& w) {
     else if (k == "node_spacing") w.node_spacing = get_number(v, key);
     else if (k == "tolerance_deg") w.tolerance_deg = get_number(v, key);
     else if (k == "max_iterations") w.max_iterations = get_int(v, key);
+    else if (k == "core_radius") w.core_radius = get_number(v, key);
   }
 }
 

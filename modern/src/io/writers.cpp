@@ -25,6 +25,8 @@ nlohmann::json point_to_json(const PointResult& p) {
   o["CM"] = p.loads.CM;
   o["Kp"] = p.loads.Kp;
   o["Kv"] = p.loads.Kv;
+  o["CN_potential"] = p.loads.CN_potential;
+  o["CT_potential"] = p.loads.CT_potential;
   // 0 = not estimated (the Fortran solver reports none).
   o["rcond"] = p.rcond > 0.0 || !std::isfinite(p.rcond) ? json(p.rcond) : json(nullptr);
   json strips = json::array();
@@ -39,7 +41,8 @@ nlohmann::json point_to_json(const PointResult& p) {
   o["wake"] = {{"model", std::string(to_string(p.wake.model))},
                {"iterations", p.wake.iterations},
                {"converged", p.wake.converged},
-               {"residual_deg", p.wake.residual_deg}};
+               {"residual_deg", p.wake.residual_deg},
+               {"ground_safeguard_nodes", p.wake.ground_safeguard_nodes}};
   if (p.derivatives) {
     json d = json::object();
     if (p.derivatives->dCL_dalpha_per_deg) d["dCL_dalpha_per_deg"] = *p.derivatives->dCL_dalpha_per_deg;
@@ -149,13 +152,15 @@ PointResult point_from_json(const nlohmann::json& j) {
   l.CM = dbl(j, "CM", wi);
   l.Kp = dbl(j, "Kp", wi);
   l.Kv = dbl(j, "Kv", wi);
+  if (j.contains("CN_potential")) l.CN_potential = dbl(j, "CN_potential", wi);
+  if (j.contains("CT_potential")) l.CT_potential = dbl(j, "CT_potential", wi);
   p.rcond = at(j, "rcond", wi).is_null() ? 0.0 : dbl(j, "rcond", wi);
   const auto& strips = at(j, "strips", wi);
   if (!strips.is_array()) throw std::runtime_error(wi + ".strips: expected an array");
   for (const auto& s : strips) {
     const std::string ws = wi + ".strips[]";
     l.strips.push_back({dbl(s, "y", ws), dbl(s, "width", ws), dbl(s, "circulation", ws), dbl(s, "downwash", ws),
-                        dbl(s, "Kp", ws), dbl(s, "CL_vortex", ws)});
+                        dbl(s, "Kp", ws), dbl(s, "CL_vortex", ws), 0.0, 0.0, 0.0});
   }
   const auto& wk = at(j, "wake", wi);
   const auto& model = at(wk, "model", wi + ".wake");
@@ -169,6 +174,11 @@ PointResult point_from_json(const nlohmann::json& j) {
   p.wake.iterations = it.get<int>();
   p.wake.converged = cv.get<bool>();
   p.wake.residual_deg = dbl(wk, "residual_deg", wi + ".wake");
+  if (wk.contains("ground_safeguard_nodes")) {
+    const auto& gs = wk.at("ground_safeguard_nodes");
+    if (!gs.is_number_integer()) throw std::runtime_error(wi + ".wake.ground_safeguard_nodes: expected an integer");
+    p.wake.ground_safeguard_nodes = gs.get<int>();
+  }
   if (j.contains("derivatives")) {
     const auto& d = j.at("derivatives");
     const std::string wd = wi + ".derivatives";

@@ -947,12 +947,13 @@ std::map<std::string, Check> registry() {
                     "rise with alpha, which no reference point ahead of the TE can give. The implied definition cannot "
                     "be recovered (different wing, definition, OCR digits or an error in the paper)."};
   m["A-05"] = {[](Ctx&) {
-                 const Case d;
+                 Case d;  // the 1990 program's defaults (the reference's wake spacing is 0.1)
+                 d.model = model_preset(Variant::legacy);
                  const bool ok = d.lattice.chordwise == 5 && d.lattice.spanwise == 4 && d.wake.nodes == 10 &&
-                                 d.wake.node_spacing == 0.2;
+                                 wake_node_spacing(d) == 0.2;
                  return ClaimEngineValue{true, "defaults " + std::to_string(d.lattice.chordwise) + " x " +
                                                    std::to_string(d.lattice.spanwise) + ", " + std::to_string(d.wake.nodes) +
-                                                   " wake nodes x " + f3(d.wake.node_spacing),
+                                                   " wake nodes x " + f3(wake_node_spacing(d)),
                                          {}, ok};
                },
                "The case defaults are the listed lattice; every claim check here uses it.", "Defaults differ."};

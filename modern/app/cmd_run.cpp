@@ -25,6 +25,7 @@
 #include "vlmfig/analysis.hpp"
 #include "vlmfig/io/fortran_runner.hpp"
 #include "vlmfig/io/namelist.hpp"
+#include "vlmfig/lifting_line.hpp"
 #include "vlmfig/io/sweep.hpp"
 #include "vlmfig/io/toml_reader.hpp"
 #include "vlmfig/io/writers.hpp"
@@ -61,7 +62,7 @@ int guarded(const std::string& case_file, const std::function<int()>& body) {
 }
 
 struct RunOptions {
-  std::string case_file, format = "json", output, variant, solver = "modern", shard;
+  std::string case_file, format = "json", output, variant, solver = "modern", shard, method;
   int threads = 0;
   bool resume = false, strict = false, progress = false, quiet = false;
 };
@@ -141,6 +142,8 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
                   "output file (default: stdout); written atomically, completed points journalled in FILE.partial");
   run->add_option("--variant", o->variant, "override [model] variant (default: the case's)")
       ->check(CLI::IsMember({"legacy", "reference"}));
+  run->add_option("--method", o->method, "override [model] method: the engine (default: the case's)")
+      ->check(CLI::IsMember({"vortex-lattice", "lifting-line"}));
   run->add_option("--solver", o->solver, "modern (C++) or fortran (vlmfig-legacy beside this binary)")
       ->check(CLI::IsMember({"modern", "fortran"}))
       ->capture_default_str();
@@ -182,6 +185,18 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
               if (o->variant == "legacy") c.model = vlmfig::model_preset(vlmfig::Variant::legacy);
               if (o->variant == "reference") c.model = vlmfig::model_preset(vlmfig::Variant::reference);
               if (!o->variant.empty()) vlmfig::io::check_case(c);  // e.g. alpha = 0 is valid for reference only
+              if (!o->method.empty()) {
+                c.method = o->method == "lifting-line" ? vlmfig::Method::lifting_line : vlmfig::Method::vortex_lattice;
+                vlmfig::io::check_case(c);
+              }
+              if (c.method == vlmfig::Method::lifting_line && o->solver == "fortran")
+                throw SweepError("--solver fortran runs the 1990 vortex lattice only, not [model] method = "
+                                 "\"lifting_line\"");
+              if (c.method == vlmfig::Method::lifting_line && c.lattice.spanwise < vlmfig::kLiftingLineMinSections &&
+                  !o->quiet)
+                std::cerr << "vlmfig: warning: lattice.spanwise = " << c.lattice.spanwise
+                          << ": the lifting line is coarse below " << vlmfig::kLiftingLineMinSections
+                          << " sections per half span (CL error above about 0.1 %, docs/lifting-line.md)\n";
               const bool to_file = !o->output.empty() && o->output != "-";
               std::optional<vlmfig::io::ShardSpec> shard;
               if (!o->shard.empty()) shard = vlmfig::io::parse_shard(o->shard);
@@ -198,7 +213,10 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
               const std::size_t total = vlmfig::operating_points(c).size();
               vlmfig::io::ResultMeta meta;
               meta.case_fingerprint = vlmfig::io::case_fingerprint(read_bytes(o->case_file), c.model.variant,
-                                                                   o->solver, VLMFIG_VERSION);
+                                                                   c.method == vlmfig::Method::lifting_line
+                                                                       ? o->solver + "+lifting_line"
+                                                                       : o->solver,
+                                                                   VLMFIG_VERSION);
               if (shard) meta.shard = vlmfig::io::ShardInfo{shard->index, shard->count, total};
 
               // The journal of completed points (with -o FILE and the modern solver).
@@ -256,6 +274,12 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
                   progress.clear();
                   std::cerr << "vlmfig: warning: " << w << "\n";
                 }
+                if (p.lifting_line && !p.lifting_line->converged) {
+                  progress.clear();
+                  std::cerr << "vlmfig: warning: point " << p.index << ": the lifting line's Newton iteration did not "
+                            << "converge in " << p.lifting_line->iterations << " steps (residual "
+                            << p.lifting_line->residual << " in section CL)\n";
+                }
               };
               for (const auto& p : kept) warn(p);
 
@@ -305,7 +329,7 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
                 }
               } else {
                 try {
-                  r = vlmfig::analyze(c, hooks);
+                  r = vlmfig::analyze_case(c, hooks);  // [model] method
                 } catch (...) {
                   // Keep a journal that holds work; drop one with only its header.
                   if (journal && kept.empty() && progress.done_this_run() == 0) journal->remove();

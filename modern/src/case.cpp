@@ -1,6 +1,8 @@
 // case.cpp - validation in one place; every message names its key.
 #include "vlmfig/case.hpp"
 
+#include "vlmfig/lifting_line.hpp"
+#include "vlmfig/planform.hpp"
 #include "vlmfig/surface.hpp"
 
 #include <algorithm>
@@ -77,6 +79,69 @@ double piecewise(double y, const std::vector<double>& breaks, const std::vector<
     y0 = breaks[i];
   }
   return x;
+}
+
+// Flap hinges: both points on the planform (edges x_le, x_te in root chords,
+// semi-span semi).
+void check_flap_hinges(const Case& c, double semi, const std::function<double(double)>& x_le,
+                       const std::function<double(double)>& x_te,
+                       const std::function<void(std::string, std::string, std::string)>& bad) {
+  const double cr = c.planform.root_chord;
+  // Flap hinges: both points on the planform.
+  for (std::size_t f = 0; f < c.flaps.size(); ++f) {
+    const auto& h = c.flaps[f].hinge;
+    bool finite_hinge = true;
+    for (const auto& pt : h) finite_hinge = finite_hinge && finite(pt[0]) && finite(pt[1]);
+    if (!finite_hinge || h[0][1] < 0.0 || !(h[1][1] > h[0][1])) continue;  // reported above
+    for (std::size_t k = 0; k < 2; ++k) {
+      const double x = h[k][0] / cr, y = h[k][1] / cr;
+      const std::string key = "flaps[" + std::to_string(f) + "].hinge[" + std::to_string(k) + "]";
+      if (y < -kHingeTolerance || y > semi + kHingeTolerance) {
+        bad(key, point(h[k]),
+            "must lie on the planform: y must be within [0, b/2 = " + brief(semi * cr) + "] (tolerance " +
+                num(kHingeTolerance) + " root chords)");
+        continue;
+      }
+      const double yy = std::clamp(y, 0.0, semi);
+      const double lo = x_le(yy), hi = x_te(yy);
+      if (x < lo - kHingeTolerance || x > hi + kHingeTolerance)
+        bad(key, point(h[k]),
+            "must lie on the planform: at y = " + num(h[k][1]) + " x must be between the leading edge (" +
+                brief(lo * cr) + ") and the trailing edge (" + brief(hi * cr) + "), tolerance " +
+                num(kHingeTolerance) + " root chords");
+    }
+  }
+}
+
+// shape = "trapezoid" | "elliptic": the per-key rules, and the delta-only
+// keys refused (the TOML reader refuses them by name before this).
+void check_closed_form_keys(const Planform& p,
+                            const std::function<void(std::string, std::string, std::string)>& bad) {
+  const bool trap = p.shape == PlanformKind::trapezoid;
+  const std::string shape = trap ? "shape = \"trapezoid\"" : "shape = \"elliptic\"";
+  if (!finite(p.span) || !(p.span > 0.0))
+    bad("planform.span", num(p.span), "must be finite and > 0 (the full span, tip to tip) for " + shape);
+  if (!p.leading_edge_crank_y.empty())
+    bad("planform.leading_edge_crank_y", list(p.leading_edge_crank_y), "is a key of shape = \"delta\" only, not of " + shape);
+  if (!p.trailing_edge_crank_y.empty())
+    bad("planform.trailing_edge_crank_y", list(p.trailing_edge_crank_y), "is a key of shape = \"delta\" only, not of " + shape);
+  if (!(p.trailing_edge_sweep_deg.size() == 1 && p.trailing_edge_sweep_deg[0] == 0.0))
+    bad("planform.trailing_edge_sweep_deg", list(p.trailing_edge_sweep_deg),
+        "is a key of shape = \"delta\" only: the trailing edge of " + shape + " follows from the chords and the span");
+  if (p.notch_chord) bad("planform.notch_chord", num(*p.notch_chord), "is a key of shape = \"delta\" only, not of " + shape);
+  if (trap) {
+    if (p.leading_edge_sweep_deg.size() != 1)
+      bad("planform.leading_edge_sweep_deg", list(p.leading_edge_sweep_deg),
+          "needs exactly one value for shape = \"trapezoid\" (a straight leading edge)");
+    else if (!finite(p.leading_edge_sweep_deg[0]) || !(std::fabs(p.leading_edge_sweep_deg[0]) < 90.0))
+      bad("planform.leading_edge_sweep_deg", num(p.leading_edge_sweep_deg[0]),
+          "must be within (-90, 90) degrees (exclusive) for shape = \"trapezoid\"");
+    if (!finite(p.tip_chord) || p.tip_chord < 0.0)
+      bad("planform.tip_chord", num(p.tip_chord),
+          "must be finite and >= 0 for shape = \"trapezoid\" (tip_chord = root_chord: a rectangular wing)");
+  } else if (p.tip_chord != 0.0) {
+    bad("planform.tip_chord", num(p.tip_chord), "is not a key of shape = \"elliptic\" (the chord is 0 at the tip)");
+  }
 }
 
 // The planform as a whole (in root chords, edges with their cranks), checked
@@ -170,31 +235,9 @@ void check_planform_shape(const Case& c,
     return;
   }
 
-  // Flap hinges: both points on the planform.
-  for (std::size_t f = 0; f < c.flaps.size(); ++f) {
-    const auto& h = c.flaps[f].hinge;
-    bool finite_hinge = true;
-    for (const auto& pt : h) finite_hinge = finite_hinge && finite(pt[0]) && finite(pt[1]);
-    if (!finite_hinge || h[0][1] < 0.0 || !(h[1][1] > h[0][1])) continue;  // reported above
-    for (std::size_t k = 0; k < 2; ++k) {
-      const double x = h[k][0] / cr, y = h[k][1] / cr;
-      const std::string key = "flaps[" + std::to_string(f) + "].hinge[" + std::to_string(k) + "]";
-      if (y < -kHingeTolerance || y > semi + kHingeTolerance) {
-        bad(key, point(h[k]),
-            "must lie on the planform: y must be within [0, b/2 = " + brief(semi * cr) + "] (tolerance " +
-                num(kHingeTolerance) + " root chords)");
-        continue;
-      }
-      const double yy = std::clamp(y, 0.0, semi);
-      const double lo = x_le(yy), hi = x_te(yy);
-      if (x < lo - kHingeTolerance || x > hi + kHingeTolerance)
-        bad(key, point(h[k]),
-            "must lie on the planform: at y = " + num(h[k][1]) + " x must be between the leading edge (" +
-                brief(lo * cr) + ") and the trailing edge (" + brief(hi * cr) + "), tolerance " +
-                num(kHingeTolerance) + " root chords");
-    }
-  }
+  check_flap_hinges(c, semi, x_le, x_te, bad);
 }
+
 }  // namespace
 
 std::vector<ValidationIssue> validate(const Case& c) {
@@ -213,47 +256,56 @@ std::vector<ValidationIssue> validate(const Case& c) {
 
   if (!(p.root_chord > 0.0) || !finite(p.root_chord))
     bad("planform.root_chord", num(p.root_chord), "must be finite and > 0");
-  if (p.leading_edge_sweep_deg.empty() || p.leading_edge_sweep_deg.size() > 10)
-    bad("planform.leading_edge_sweep_deg", list(p.leading_edge_sweep_deg), "needs 1 to 10 values (up to 9 cranks)");
-  for (std::size_t i = 0; i < p.leading_edge_sweep_deg.size(); ++i) {
-    const double s = p.leading_edge_sweep_deg[i];
-    if (!finite(s) || !(s > 0.0 && s < 90.0))
-      bad(idx("planform.leading_edge_sweep_deg", i), num(s), "must be within (0, 90) degrees (exclusive)");
+  const bool delta = p.shape == PlanformKind::delta;
+  if (delta) {
+    if (p.span != 0.0)
+      bad("planform.span", num(p.span),
+          "is not a key of shape = \"delta\" (the span follows from the edges); use shape = \"trapezoid\" or "
+          "\"elliptic\" to give it");
+    if (p.leading_edge_sweep_deg.empty() || p.leading_edge_sweep_deg.size() > 10)
+      bad("planform.leading_edge_sweep_deg", list(p.leading_edge_sweep_deg), "needs 1 to 10 values (up to 9 cranks)");
+    for (std::size_t i = 0; i < p.leading_edge_sweep_deg.size(); ++i) {
+      const double s = p.leading_edge_sweep_deg[i];
+      if (!finite(s) || !(s > 0.0 && s < 90.0))
+        bad(idx("planform.leading_edge_sweep_deg", i), num(s), "must be within (0, 90) degrees (exclusive)");
+    }
+    if (p.leading_edge_crank_y.size() + 1 != p.leading_edge_sweep_deg.size())
+      bad("planform.leading_edge_crank_y", list(p.leading_edge_crank_y),
+          "needs one station per crank: len(leading_edge_sweep_deg) - 1 = " +
+              std::to_string(p.leading_edge_sweep_deg.size() - 1) + " values, has " +
+              std::to_string(p.leading_edge_crank_y.size()));
+    for (std::size_t i = 0; i < p.leading_edge_crank_y.size(); ++i) {
+      const double y = p.leading_edge_crank_y[i];
+      if (!finite(y) || !(y > 0.0) || (i > 0 && !(y > p.leading_edge_crank_y[i - 1])))
+        bad(idx("planform.leading_edge_crank_y", i), num(y),
+            i > 0 ? "stations must be > 0 and strictly increasing (previous " + num(p.leading_edge_crank_y[i - 1]) + ")"
+                  : std::string("stations must be > 0 and strictly increasing"));
+    }
+    if (p.trailing_edge_sweep_deg.empty() || p.trailing_edge_sweep_deg.size() > 10)
+      bad("planform.trailing_edge_sweep_deg", list(p.trailing_edge_sweep_deg), "needs 1 to 10 values");
+    for (std::size_t i = 0; i < p.trailing_edge_sweep_deg.size(); ++i) {
+      const double s = p.trailing_edge_sweep_deg[i];
+      if (!finite(s) || !(s > -90.0 && s < 90.0))
+        bad(idx("planform.trailing_edge_sweep_deg", i), num(s), "must be within (-90, 90) degrees (exclusive)");
+    }
+    if (p.trailing_edge_crank_y.size() + 1 != p.trailing_edge_sweep_deg.size())
+      bad("planform.trailing_edge_crank_y", list(p.trailing_edge_crank_y),
+          "needs one station per crank: len(trailing_edge_sweep_deg) - 1 = " +
+              std::to_string(p.trailing_edge_sweep_deg.size() - 1) + " values, has " +
+              std::to_string(p.trailing_edge_crank_y.size()));
+    for (std::size_t i = 0; i < p.trailing_edge_crank_y.size(); ++i) {
+      const double y = p.trailing_edge_crank_y[i];
+      if (!finite(y) || !(y > 0.0) || (i > 0 && !(y > p.trailing_edge_crank_y[i - 1])))
+        bad(idx("planform.trailing_edge_crank_y", i), num(y),
+            i > 0 ? "stations must be > 0 and strictly increasing (previous " + num(p.trailing_edge_crank_y[i - 1]) + ")"
+                  : std::string("stations must be > 0 and strictly increasing"));
+    }
+    if (!finite(p.tip_chord) || p.tip_chord < 0.0 || !(p.tip_chord < p.root_chord))
+      bad("planform.tip_chord", num(p.tip_chord), "must be within [0, root_chord) = [0, " + num(p.root_chord) + ")");
+    if (p.notch_chord && !finite(*p.notch_chord)) bad("planform.notch_chord", num(*p.notch_chord), "must be finite");
+  } else {
+    check_closed_form_keys(p, bad);
   }
-  if (p.leading_edge_crank_y.size() + 1 != p.leading_edge_sweep_deg.size())
-    bad("planform.leading_edge_crank_y", list(p.leading_edge_crank_y),
-        "needs one station per crank: len(leading_edge_sweep_deg) - 1 = " +
-            std::to_string(p.leading_edge_sweep_deg.size() - 1) + " values, has " +
-            std::to_string(p.leading_edge_crank_y.size()));
-  for (std::size_t i = 0; i < p.leading_edge_crank_y.size(); ++i) {
-    const double y = p.leading_edge_crank_y[i];
-    if (!finite(y) || !(y > 0.0) || (i > 0 && !(y > p.leading_edge_crank_y[i - 1])))
-      bad(idx("planform.leading_edge_crank_y", i), num(y),
-          i > 0 ? "stations must be > 0 and strictly increasing (previous " + num(p.leading_edge_crank_y[i - 1]) + ")"
-                : std::string("stations must be > 0 and strictly increasing"));
-  }
-  if (p.trailing_edge_sweep_deg.empty() || p.trailing_edge_sweep_deg.size() > 10)
-    bad("planform.trailing_edge_sweep_deg", list(p.trailing_edge_sweep_deg), "needs 1 to 10 values");
-  for (std::size_t i = 0; i < p.trailing_edge_sweep_deg.size(); ++i) {
-    const double s = p.trailing_edge_sweep_deg[i];
-    if (!finite(s) || !(s > -90.0 && s < 90.0))
-      bad(idx("planform.trailing_edge_sweep_deg", i), num(s), "must be within (-90, 90) degrees (exclusive)");
-  }
-  if (p.trailing_edge_crank_y.size() + 1 != p.trailing_edge_sweep_deg.size())
-    bad("planform.trailing_edge_crank_y", list(p.trailing_edge_crank_y),
-        "needs one station per crank: len(trailing_edge_sweep_deg) - 1 = " +
-            std::to_string(p.trailing_edge_sweep_deg.size() - 1) + " values, has " +
-            std::to_string(p.trailing_edge_crank_y.size()));
-  for (std::size_t i = 0; i < p.trailing_edge_crank_y.size(); ++i) {
-    const double y = p.trailing_edge_crank_y[i];
-    if (!finite(y) || !(y > 0.0) || (i > 0 && !(y > p.trailing_edge_crank_y[i - 1])))
-      bad(idx("planform.trailing_edge_crank_y", i), num(y),
-          i > 0 ? "stations must be > 0 and strictly increasing (previous " + num(p.trailing_edge_crank_y[i - 1]) + ")"
-                : std::string("stations must be > 0 and strictly increasing"));
-  }
-  if (!finite(p.tip_chord) || p.tip_chord < 0.0 || !(p.tip_chord < p.root_chord))
-    bad("planform.tip_chord", num(p.tip_chord), "must be within [0, root_chord) = [0, " + num(p.root_chord) + ")");
-  if (p.notch_chord && !finite(*p.notch_chord)) bad("planform.notch_chord", num(*p.notch_chord), "must be finite");
   if (!finite(p.dihedral_deg) || std::fabs(p.dihedral_deg) >= 90.0)
     bad("planform.dihedral_deg", num(p.dihedral_deg), "must be within (-90, 90) degrees (exclusive)");
   const bool planform_keys_ok = out.empty();
@@ -338,7 +390,18 @@ std::vector<ValidationIssue> validate(const Case& c) {
         bad(idx(key + ".deflection_deg", i), num(d), "must be within [-60, 60] degrees");
     }
   }
-  if (planform_keys_ok) check_planform_shape(c, bad);
+  if (planform_keys_ok) {
+    if (delta) {
+      check_planform_shape(c, bad);
+    } else {
+      const PlanformGeometry g = make_planform(p, c.model);
+      check_flap_hinges(
+          c, g.semi_span, [&](double y) { return g.x_leading_edge(y); },
+          [&](double y) { return 1.0 + g.trailing_edge_extra(y); }, bad);
+    }
+  }
+
+  for (auto& issue : lifting_line_issues(c)) out.push_back(std::move(issue));  // [section], [model] method
 
   for (const auto& s : model_switches())
     if (c.model.*(s.member) && !s.implemented_when_true)

@@ -37,17 +37,43 @@ std::vector<double> te_slopes(const std::vector<double>& tweep) {
 }
 }  // namespace
 
+namespace {
+// Elliptic chord / root chord at y (clamped to the tip).
+double elliptic_chord(double y, double s) noexcept {
+  const double eta = std::min(std::fabs(y) / s, 1.0);
+  return std::sqrt((1.0 - eta) * (1.0 + eta));
+}
+}  // namespace
+
 double PlanformGeometry::true_x_leading_edge(double y) const noexcept {
+  switch (shape) {
+    case PlanformKind::trapezoid: return std::fabs(y) * le_tan;
+    case PlanformKind::elliptic: return 0.25 * (1.0 - elliptic_chord(y, semi_span));
+    case PlanformKind::delta: break;
+  }
   return piecewise(y, le_crank_y, le_slopes(sweep_rad));
 }
 
+double PlanformGeometry::chord(double y) const noexcept {
+  return 1.0 + trailing_edge_extra(y) - x_leading_edge(y);
+}
+
 double PlanformGeometry::x_leading_edge(double y) const noexcept {
+  if (shape != PlanformKind::delta) return true_x_leading_edge(y);
   // FOUND: IF (CORE .LE. CRAN(1) .OR. (CRAN(1)-CORE) .LT. .0000001) -> always true.
   if (!cranks_used || le_crank_y.empty()) return y / std::tan(sweep_rad[0]);
   return true_x_leading_edge(y);
 }
 
 double PlanformGeometry::leading_edge_angle(double y) const noexcept {
+  if (shape == PlanformKind::trapezoid) return sweep_rad[0];
+  if (shape == PlanformKind::elliptic) {
+    // Angle from the x axis of the tangent (dx, dy) of x_LE = (1 - c)/4:
+    // dx/dy = y / (4 s^2 c), so the angle is atan2(4 s^2 c, y): 90 deg at
+    // the root, 0 at the tip.
+    const double s = semi_span;
+    return std::atan2(4.0 * s * s * elliptic_chord(y, s), std::fabs(y));
+  }
   if (!cranks_used || le_crank_y.empty()) return sweep_rad[0];
   std::size_t seg = 0;
   while (seg < le_crank_y.size() && y > le_crank_y[seg]) ++seg;
@@ -55,6 +81,9 @@ double PlanformGeometry::leading_edge_angle(double y) const noexcept {
 }
 
 double PlanformGeometry::trailing_edge_extra(double y) const noexcept {
+  if (shape == PlanformKind::trapezoid)
+    return std::fabs(y) * le_tan - (1.0 - tip_chord) * std::min(std::fabs(y) / semi_span, 1.0);
+  if (shape == PlanformKind::elliptic) return 0.75 * (elliptic_chord(y, semi_span) - 1.0);
   // TEFIND, transcribed. TRSPN(1) = BCROP/2 when there is no TE crank;
   // TWEEP beyond NTREDS is zero (blank COMMON).
   const std::size_t ntrem1 = te_crank_y.size();
@@ -81,7 +110,38 @@ double PlanformGeometry::trailing_edge_extra(double y) const noexcept {
   return piecewise(y, te_crank_y, te_slopes(tweep_rad));
 }
 
+namespace {
+// trapezoid and elliptic: span and chords given, the edges closed forms.
+PlanformGeometry make_closed_form(const Planform& p) {
+  PlanformGeometry g;
+  g.shape = p.shape;
+  const double scale = 1.0 / p.root_chord;
+  g.dihedral_rad = p.dihedral_deg * kDeg;
+  g.span = p.span * scale;
+  g.semi_span = 0.5 * g.span;
+  if (!(g.semi_span > 0.0) || !std::isfinite(g.semi_span))
+    throw std::invalid_argument("planform.span: must be finite and > 0");
+  if (p.shape == PlanformKind::trapezoid) {
+    const double lam = p.leading_edge_sweep_deg.empty() ? 0.0 : p.leading_edge_sweep_deg.front();
+    g.le_tan = std::tan(lam * kDeg);
+    g.sweep_rad = {(90.0 - lam) * kDeg};
+    g.tip_chord = p.tip_chord * scale;
+    if (!(g.tip_chord >= 0.0) || !std::isfinite(g.tip_chord))
+      throw std::invalid_argument("planform.tip_chord: must be finite and >= 0");
+    g.area = g.semi_span * (1.0 + g.tip_chord);  // two trapezoids of height s
+  } else {
+    g.sweep_rad = {0.5 * std::numbers::pi};
+    g.tip_chord = 0.0;
+    g.area = 0.25 * std::numbers::pi * g.span;  // pi b c_r / 4
+  }
+  g.aspect_ratio = g.span * g.span / g.area;
+  g.mean_chord = g.area / g.span;
+  return g;
+}
+}  // namespace
+
 PlanformGeometry make_planform(const Planform& p, const Model& m) {
+  if (p.shape != PlanformKind::delta) return make_closed_form(p);
   PlanformGeometry g;
   const double scale = 1.0 / p.root_chord;
   for (double lam : p.leading_edge_sweep_deg) g.sweep_rad.push_back((90.0 - lam) * kDeg);

@@ -20,6 +20,7 @@
 
 #include "vlmfig/case.hpp"
 #include "vlmfig/lattice.hpp"
+#include "vlmfig/lifting_line_record.hpp"
 #include "vlmfig/loads.hpp"
 #include "vlmfig/planform.hpp"
 #include "vlmfig/wake.hpp"
@@ -59,11 +60,13 @@ struct PointResult {
   WakeConvergence wake;
   std::optional<Derivatives> derivatives;
   double rcond = 0.0;  // reciprocal 1-norm condition estimate of the last factorisation
+  std::optional<LiftingLineRecord> lifting_line;  // [model] method = "lifting_line" only
 };
 
 struct Result {
   Variant variant = Variant::legacy;
   std::string solver = "modern";
+  Method method = Method::vortex_lattice;  // the engine ([model] method)
   GeometrySummary geometry;
   double reference_area = 0.0;   // = geometry.area
   double reference_chord = 1.0;  // CBAR, case units

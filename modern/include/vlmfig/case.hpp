@@ -18,16 +18,29 @@ namespace vlmfig {
 enum class Spacing { uniform, cosine };
 enum class WakeModel { flat, relaxed };
 enum class FlapEdge { trailing, leading };
+// [planform] shape: the 1990 program's delta family (edges with cranks, the
+// span follows from where the edges meet), a straight-tapered wing of given
+// span (a rectangle when tip_chord = root_chord), or an elliptic wing with a
+// straight unswept quarter-chord line.
+enum class PlanformKind { delta, trapezoid, elliptic };
 
 struct Planform {
+  PlanformKind shape = PlanformKind::delta;
   double root_chord = 1.0;
+  // trapezoid, elliptic: the full span b (tip to tip). delta: unused (0);
+  // the span follows from the edges.
+  double span = 0.0;
   // Leading-edge sweep Lambda from the y axis, root segment first (<= 10).
+  // trapezoid: exactly one value, the sweep of the straight leading edge
+  // (the TOML reader sets 0 when the key is absent). elliptic: not used.
   std::vector<double> leading_edge_sweep_deg{70.0};
   // Spanwise stations of the LE cranks (size = sweeps - 1).
   std::vector<double> leading_edge_crank_y;
   // Trailing-edge sweep (positive: TE moves aft outboard), root first.
   std::vector<double> trailing_edge_sweep_deg{0.0};
   std::vector<double> trailing_edge_crank_y;
+  // delta: the chord of a cropped tip (0: pointed). trapezoid: the tip chord
+  // (>= 0; = root_chord gives a rectangle). elliptic: must stay 0.
   double tip_chord = 0.0;
   // x of the tip trailing edge behind the root trailing edge (the listing's
   // CN). Derived from the trailing-edge polyline when absent.
@@ -74,8 +87,30 @@ struct DerivativeOptions {
   double flap_step_deg = 0.5;
 };
 
+// [model] method: the engine. vortex_lattice is the VLM-FIG lattice;
+// lifting_line the numerical lifting line of Phillips & Snyder (2000)
+// (lifting_line.hpp, docs/lifting-line.md).
+enum class Method { vortex_lattice, lifting_line };
+
+// [section]: the 2-D section data of the lifting line (unused by the lattice).
+struct SectionOptions {
+  double lift_slope_per_rad = 6.283185307179586;  // 2 pi, thin-airfoil theory
+  double zero_lift_alpha_deg = 0.0;
+  // Multiplies the ideal (thin-airfoil) flap effectiveness of [[flaps]]
+  // (hinge gap, viscous losses); 1 = ideal.
+  double flap_efficiency = 1.0;
+  // polar = "FILE.csv" (alpha_deg, CL[, CD, Cm]): as given, and the table
+  // read from it (relative paths from the case file's directory). When set
+  // it replaces lift_slope_per_rad and zero_lift_alpha_deg.
+  std::string polar_file;
+  std::vector<double> polar_alpha_deg, polar_CL, polar_CD, polar_Cm;
+  bool has_polar() const noexcept { return !polar_alpha_deg.empty(); }
+};
+
 struct Case {
   std::string title;
+  Method method = Method::vortex_lattice;
+  SectionOptions section;
   Planform planform;
   std::vector<Flap> flaps;
   LatticeOptions lattice;

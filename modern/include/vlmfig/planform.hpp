@@ -12,6 +12,14 @@
 namespace vlmfig {
 
 struct PlanformGeometry {
+  // delta: the 1990 construction below (GEOM). trapezoid / elliptic: the
+  // edges are closed forms of y (le_tan, semi_span, tip_chord); the crank
+  // vectors are empty and sweep_rad holds the root leading-edge angle.
+  //   trapezoid: x_LE = y tan(Lambda), c = 1 - (1 - c_t) y / s
+  //   elliptic:  c = sqrt(1 - (y/s)^2), x_LE = (1 - c) / 4 (straight
+  //              unswept quarter-chord line x = 1/4)
+  PlanformKind shape = PlanformKind::delta;
+  double le_tan = 0.0;  // trapezoid: tan(Lambda_LE)
   // SWEEP(i): LE angle from the x axis, 90 deg - Lambda_i (rad).
   std::vector<double> sweep_rad;
   std::vector<double> le_crank_y;  // CRAN(i)
@@ -36,10 +44,13 @@ struct PlanformGeometry {
   double trailing_edge_extra(double y) const noexcept;
   // True planform edges (cranks always honoured), for area and checks.
   double true_x_leading_edge(double y) const noexcept;
+  // Local chord 1 + trailing_edge_extra(y) - x_leading_edge(y) (root chords).
+  double chord(double y) const noexcept;
 };
 
 // Throws std::invalid_argument on geometry that cannot be built; scale is
-// 1/root_chord.
+// 1/root_chord. trapezoid / elliptic take span, root_chord, tip_chord,
+// leading_edge_sweep_deg[0] and dihedral_deg (validate() checks them).
 PlanformGeometry make_planform(const Planform& p, const Model& m);
 
 }  // namespace vlmfig

@@ -1,6 +1,8 @@
 // io/toml_reader.cpp - TOML -> Case, unknown keys are errors naming the key.
 #include "vlmfig/io/toml_reader.hpp"
 
+#include "vlmfig/lifting_line.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -141,12 +143,57 @@ const toml::table& get_table(const toml::node& n, const std::string& key) {
 
 void read_planform(const toml::table& t, Planform& p) {
   const std::string s = "planform";
-  check_keys(t, s,
-             {"root_chord", "leading_edge_sweep_deg", "leading_edge_crank_y", "trailing_edge_sweep_deg",
-              "trailing_edge_crank_y", "tip_chord", "notch_chord", "dihedral_deg"});
+  // shape first: it decides which keys belong to the table.
+  if (const toml::node* v = t.get("shape")) {
+    const std::string sh = get_string(*v, "planform.shape");
+    if (sh == "delta") p.shape = PlanformKind::delta;
+    else if (sh == "trapezoid") p.shape = PlanformKind::trapezoid;
+    else if (sh == "elliptic") p.shape = PlanformKind::elliptic;
+    else
+      throw CaseError(
+          ValidationIssue{"planform.shape", "must be \"delta\", \"trapezoid\" or \"elliptic\"", "\"" + sh + "\""});
+  }
+  const std::vector<std::string> delta_keys{"shape", "root_chord", "leading_edge_sweep_deg", "leading_edge_crank_y",
+                                            "trailing_edge_sweep_deg", "trailing_edge_crank_y", "tip_chord",
+                                            "notch_chord", "dihedral_deg"};
+  const std::vector<std::string> trapezoid_keys{"shape",     "span",          "root_chord", "tip_chord",
+                                                "leading_edge_sweep_deg", "dihedral_deg"};
+  const std::vector<std::string> elliptic_keys{"shape", "span", "root_chord", "dihedral_deg"};
+  const auto& allowed = p.shape == PlanformKind::delta       ? delta_keys
+                        : p.shape == PlanformKind::trapezoid ? trapezoid_keys
+                                                             : elliptic_keys;
+  const char* shape_name = p.shape == PlanformKind::delta ? "delta" : p.shape == PlanformKind::trapezoid ? "trapezoid" : "elliptic";
+  for (auto&& [k, v] : t) {
+    (void)v;
+    const std::string key(k.str());
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+    const bool other_shape = key == "span" ||
+                             std::find(delta_keys.begin(), delta_keys.end(), key) != delta_keys.end();
+    if (other_shape)
+      throw CaseError(ValidationIssue{join(s, key),
+                                      std::string("is not a key of shape = \"") + shape_name + "\" (its keys:" +
+                                          [&] {
+                                            std::string l;
+                                            for (const auto& a : allowed) l += " " + a;
+                                            return l;
+                                          }() +
+                                          ")",
+                                      literal(v)});
+    unknown_key(s, key, allowed);
+  }
+  if (p.shape != PlanformKind::delta) p.leading_edge_sweep_deg = {0.0};  // trapezoid default: unswept
+  if (p.shape == PlanformKind::trapezoid && !t.get("tip_chord"))
+    throw CaseError(ValidationIssue{"planform.tip_chord",
+                                    "is required for shape = \"trapezoid\" (tip_chord = root_chord: a rectangular wing)",
+                                    ""});
+  if (p.shape != PlanformKind::delta && !t.get("span"))
+    throw CaseError(ValidationIssue{"planform.span",
+                                    std::string("is required for shape = \"") + shape_name + "\" (the full span, tip to tip)",
+                                    ""});
   for (auto&& [k, v] : t) {
     const std::string key = join(s, k.str());
     if (k == "root_chord") p.root_chord = get_number(v, key);
+    else if (k == "span") p.span = get_number(v, key);
     else if (k == "leading_edge_sweep_deg") p.leading_edge_sweep_deg = get_numbers(v, key);
     else if (k == "leading_edge_crank_y") p.leading_edge_crank_y = get_numbers(v, key);
     else if (k == "trailing_edge_sweep_deg") p.trailing_edge_sweep_deg = get_numbers(v, key);
@@ -242,7 +289,7 @@ void read_surface(const toml::table& t, SurfaceShape& sh) {
 
 void read_model(const toml::table& t, Model& m) {
   const std::string s = "model";
-  std::vector<std::string> allowed{"variant"};
+  std::vector<std::string> allowed{"variant", "method"};  // method: read by read_method
   for (const auto& sw : model_switches()) allowed.emplace_back(sw.key);
   check_keys(t, s, allowed);
   if (const toml::node* v = t.get("variant")) {
@@ -253,6 +300,46 @@ void read_model(const toml::table& t, Model& m) {
   }
   for (const auto& sw : model_switches())
     if (const toml::node* v = t.get(sw.key)) m.*(sw.member) = get_bool(*v, join(s, sw.key));
+}
+
+// [model] method (the engine; Case::method, not a Model switch).
+void read_method(const toml::table& t, Case& c) {
+  const toml::node* v = t.get("method");
+  if (!v) return;
+  const std::string m = get_string(*v, "model.method");
+  if (m == "vortex_lattice") c.method = Method::vortex_lattice;
+  else if (m == "lifting_line") c.method = Method::lifting_line;
+  else
+    throw CaseError(ValidationIssue{"model.method", "must be \"vortex_lattice\" or \"lifting_line\"", "\"" + m + "\""});
+}
+
+// [section]: the lifting line's section data; polar paths are relative to
+// the case file's directory.
+void read_section(const toml::table& t, SectionOptions& sec, std::string_view source_name) {
+  const std::string s = "section";
+  check_keys(t, s, {"lift_slope_per_rad", "zero_lift_alpha_deg", "polar", "flap_efficiency"});
+  for (auto&& [k, v] : t) {
+    const std::string key = join(s, k.str());
+    if (k == "lift_slope_per_rad") sec.lift_slope_per_rad = get_number(v, key);
+    else if (k == "zero_lift_alpha_deg") sec.zero_lift_alpha_deg = get_number(v, key);
+    else if (k == "flap_efficiency") sec.flap_efficiency = get_number(v, key);
+    else if (k == "polar") sec.polar_file = get_string(v, key);
+  }
+  if (!sec.polar_file.empty()) {
+    if (t.get("lift_slope_per_rad") || t.get("zero_lift_alpha_deg"))
+      throw CaseError(ValidationIssue{"section.polar", "replaces lift_slope_per_rad and zero_lift_alpha_deg: give "
+                                                       "either the polar or the linear section, not both",
+                                      "'" + sec.polar_file + "'"});
+    std::filesystem::path file(sec.polar_file);
+    const std::filesystem::path src(source_name);
+    if (file.is_relative() && !source_name.empty() && source_name.front() != '<')
+      file = src.parent_path() / file;
+    try {
+      load_polar(file, sec);
+    } catch (const std::invalid_argument& e) {
+      throw CaseError(ValidationIssue{"section.polar", e.what(), "'" + sec.polar_file + "'"});
+    }
+  }
 }
 
 Flap read_flap(const toml::table& t, const std::string& s) {
@@ -450,7 +537,8 @@ Case parse_case(std::string_view text, std::string_view source_name) {
                         "[planform] or [flight]");
   Case c;
   check_keys(root, "",
-             {"title", "planform", "lattice", "wake", "flight", "reference", "model", "derivatives", "flaps", "surface"});
+             {"title", "planform", "lattice", "wake", "flight", "reference", "model", "derivatives", "flaps", "surface",
+              "section"});
   if (const toml::node* n = root.get("title")) c.title = get_string(*n, "title");
   if (const toml::node* n = root.get("planform")) read_planform(get_table(*n, "planform"), c.planform);
   if (const toml::node* n = root.get("lattice")) read_lattice(get_table(*n, "lattice"), c.lattice);
@@ -458,7 +546,16 @@ Case parse_case(std::string_view text, std::string_view source_name) {
   if (const toml::node* n = root.get("flight")) read_flight(get_table(*n, "flight"), c.flight);
   if (const toml::node* n = root.get("reference")) read_reference(get_table(*n, "reference"), c.reference);
   if (const toml::node* n = root.get("derivatives")) read_derivatives(get_table(*n, "derivatives"), c.derivatives);
-  if (const toml::node* n = root.get("model")) read_model(get_table(*n, "model"), c.model);
+  if (const toml::node* n = root.get("model")) {
+    read_model(get_table(*n, "model"), c.model);
+    read_method(get_table(*n, "model"), c);
+  }
+  if (const toml::node* n = root.get("section")) read_section(get_table(*n, "section"), c.section, source_name);
+  // The lifting line's own default resolution when [lattice] spanwise is not given.
+  if (c.method == Method::lifting_line) {
+    const toml::node* l = root.get("lattice");
+    if (!l || !l->as_table() || !l->as_table()->get("spanwise")) c.lattice.spanwise = kLiftingLineDefaultSections;
+  }
   if (const toml::node* n = root.get("surface")) read_surface(get_table(*n, "surface"), c.surface);
   if (const toml::node* n = root.get("flaps")) {
     const toml::array* a = n->as_array();

@@ -10,6 +10,28 @@
 
 namespace vlmfig::io {
 
+namespace {
+// [model] method = "lifting_line": the drag, the Newton record and the
+// per-section state (docs/lifting-line.md); Kp, Kv and the strips' Kp and
+// CL_vortex are 0 (they belong to the suction analogy).
+void add_lifting_line(nlohmann::json& o, const LiftingLineRecord& ll) {
+  o["CDi"] = ll.CDi;
+  o["CDi_trefftz"] = ll.CDi_trefftz;
+  o["CD_profile"] = ll.CD_profile;
+  o["lifting_line"] = {{"sections_per_half", ll.sections_per_half},
+                       {"iterations", ll.iterations},
+                       {"converged", ll.converged},
+                       {"residual", ll.residual},
+                       {"CL_linear", ll.CL_linear}};
+  auto& strips = o["strips"];
+  for (std::size_t i = 0; i < strips.size() && i < ll.section_cl.size(); ++i) {
+    strips[i]["cl"] = ll.section_cl[i];
+    strips[i]["alpha_deg"] = ll.section_alpha_deg[i];
+    strips[i]["chord"] = ll.chord[i];
+  }
+}
+}  // namespace
+
 nlohmann::json point_to_json(const PointResult& p) {
   using nlohmann::json;
   json o;
@@ -36,6 +58,7 @@ nlohmann::json point_to_json(const PointResult& p) {
                       {"Kp", st.kp},
                       {"CL_vortex", st.cl_vortex}});
   o["strips"] = strips;
+  if (p.lifting_line) add_lifting_line(o, *p.lifting_line);
   o["wake"] = {{"model", std::string(to_string(p.wake.model))},
                {"iterations", p.wake.iterations},
                {"converged", p.wake.converged},
@@ -61,6 +84,8 @@ nlohmann::json to_json(const Result& r, const ResultMeta& meta) {
   j["schema"] = kResultSchema;
   j["variant"] = std::string(to_string(r.variant));
   j["solver"] = r.solver;
+  // Absent for the vortex lattice (its output is unchanged); docs/lifting-line.md.
+  if (r.method == Method::lifting_line) j["method"] = "lifting_line";
   if (!meta.case_fingerprint.empty()) j["case_fingerprint"] = meta.case_fingerprint;
   if (meta.shard)
     j["shard"] = {{"index", meta.shard->index},
@@ -169,6 +194,27 @@ PointResult point_from_json(const nlohmann::json& j) {
   p.wake.iterations = it.get<int>();
   p.wake.converged = cv.get<bool>();
   p.wake.residual_deg = dbl(wk, "residual_deg", wi + ".wake");
+  if (j.contains("lifting_line")) {
+    const auto& ll = j.at("lifting_line");
+    const std::string wl = wi + ".lifting_line";
+    LiftingLineRecord rec;
+    rec.CDi = dbl(j, "CDi", wi);
+    rec.CDi_trefftz = dbl(j, "CDi_trefftz", wi);
+    rec.CD_profile = dbl(j, "CD_profile", wi);
+    rec.sections_per_half = static_cast<int>(dbl(ll, "sections_per_half", wl));
+    rec.iterations = static_cast<int>(dbl(ll, "iterations", wl));
+    const auto& cv = at(ll, "converged", wl);
+    if (!cv.is_boolean()) throw std::runtime_error(wl + ".converged: expected a boolean");
+    rec.converged = cv.get<bool>();
+    rec.residual = dbl(ll, "residual", wl);
+    rec.CL_linear = dbl(ll, "CL_linear", wl);
+    for (const auto& st : strips) {
+      rec.section_cl.push_back(dbl(st, "cl", wi + ".strips[]"));
+      rec.section_alpha_deg.push_back(dbl(st, "alpha_deg", wi + ".strips[]"));
+      rec.chord.push_back(dbl(st, "chord", wi + ".strips[]"));
+    }
+    p.lifting_line = rec;
+  }
   if (j.contains("derivatives")) {
     const auto& d = j.at("derivatives");
     const std::string wd = wi + ".derivatives";
@@ -196,6 +242,11 @@ Result result_from_json(const nlohmann::json& j) {
   const auto& s = at(j, "solver", w);
   if (!s.is_string()) throw std::runtime_error("result.solver: expected a string");
   r.solver = s.get<std::string>();
+  if (j.contains("method")) {
+    const auto& m = j.at("method");
+    if (m == "lifting_line") r.method = Method::lifting_line;
+    else if (m != "vortex_lattice") throw std::runtime_error("result.method: expected \"vortex_lattice\" or \"lifting_line\"");
+  }
   const auto& g = at(j, "geometry", w);
   r.geometry = {dbl(g, "span", "geometry"), dbl(g, "area", "geometry"), dbl(g, "aspect_ratio", "geometry"),
                 dbl(g, "mean_chord", "geometry")};
@@ -231,7 +282,9 @@ std::string write_csv(const Result& r) {
   os << "alpha_deg,height_over_span";
   for (std::size_t f = 0; f < nflaps; ++f) os << ",flap" << f << "_deflection_deg";
   os << ",CL_potential,CL_vortex,CL,CM_potential,CM_vortex,CM,Kp,Kv,wake_model,wake_iterations,wake_converged,"
-        "wake_residual_deg,rcond,rcond_warn_below,index\n";
+        "wake_residual_deg,rcond,rcond_warn_below,index";
+  const bool ll = r.method == Method::lifting_line;  // lifting-line columns at the end
+  os << (ll ? ",CDi,CDi_trefftz,CD_profile,newton_iterations,newton_converged\n" : "\n");
   for (const PointResult& p : r.points) {
     os << num(p.point.alpha_deg) << "," << (p.point.height_over_span ? num(*p.point.height_over_span) : "");
     for (double d : p.point.flap_deflections_deg) os << "," << num(d);
@@ -240,7 +293,15 @@ std::string write_csv(const Result& r) {
        << "," << num(l.CM_vortex) << "," << num(l.CM) << "," << num(l.Kp) << "," << num(l.Kv) << ","
        << to_string(p.wake.model) << "," << p.wake.iterations << "," << (p.wake.converged ? "true" : "false") << ","
        << num(p.wake.residual_deg) << "," << (p.rcond > 0.0 ? num(p.rcond) : "") << "," << num(kRcondWarnBelow)
-       << "," << p.index << "\n";
+       << "," << p.index;
+    if (ll && p.lifting_line) {
+      const LiftingLineRecord& q = *p.lifting_line;
+      os << "," << num(q.CDi) << "," << num(q.CDi_trefftz) << "," << num(q.CD_profile) << "," << q.iterations << ","
+         << (q.converged ? "true" : "false");
+    } else if (ll) {
+      os << ",,,,,";
+    }
+    os << "\n";
   }
   return os.str();
 }
@@ -249,7 +310,8 @@ std::string write_table(const Result& r) {
   require_finite(to_json(r), "result");
   std::ostringstream os;
   char buf[256];
-  os << "vlmfig (" << to_string(r.variant) << ", solver " << r.solver << ")\n";
+  os << "vlmfig (" << to_string(r.variant) << ", solver " << r.solver
+     << (r.method == Method::lifting_line ? ", lifting line" : "") << ")\n";
   std::snprintf(buf, sizeof buf, "span %.6f  area %.6f  AR %.6f  mean chord %.6f  (ref. chord %.6f, moment x %.6f)\n",
                 r.geometry.span, r.geometry.area, r.geometry.aspect_ratio, r.geometry.mean_chord, r.reference_chord,
                 r.moment_x);
@@ -276,6 +338,12 @@ std::string write_table(const Result& r) {
                   p.point.alpha_deg, hb, fl.c_str(), l.CL_potential, l.CL_vortex, l.CL, l.CM_potential, l.CM_vortex,
                   l.CM, l.Kp, l.Kv, wk);
     os << buf;
+    if (p.lifting_line) {
+      const LiftingLineRecord& q = *p.lifting_line;
+      std::snprintf(buf, sizeof buf, "%8s CDi %.6f  CDi_trefftz %.6f  CD_profile %.6f  Newton %d%s\n", "", q.CDi,
+                    q.CDi_trefftz, q.CD_profile, q.iterations, q.converged ? "" : " (not converged)");
+      os << buf;
+    }
   }
   return os.str();
 }

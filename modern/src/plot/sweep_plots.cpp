@@ -229,6 +229,7 @@ std::string title_of(const PlotOptions& opt, const std::string& what) {
 PlanformShape planform_shape(const Case& c) {
   const Planform& p = c.planform;
   auto no = [](std::string r) { return PlanformShape{false, std::move(r)}; };
+  if (p.shape != PlanformKind::delta) return no(p.shape == PlanformKind::trapezoid ? "trapezoidal planform" : "elliptic planform");
   if (p.leading_edge_sweep_deg.size() != 1) return no("cranked leading edge");
   if (std::any_of(p.trailing_edge_sweep_deg.begin(), p.trailing_edge_sweep_deg.end(), [](double d) { return d != 0.0; }))
     return no("swept trailing edge");

@@ -1,0 +1,90 @@
+// lifting_line.hpp - the numerical lifting line (Phillips & Snyder 2000), in
+// and out of ground effect; the second, independent engine.
+//
+// Model (docs/lifting-line.md):
+//  - 2N sections over the span (N = [lattice] spanwise per half span), nodes
+//    on the locus of quarter-chord points clustered by cosine in each half,
+//    y = (b/2)(1 - cos t), t = i pi / N... as MachUpX does (root and tip both
+//    resolved); control points at t = (i - 1/2) pi / N on the same locus.
+//  - One horseshoe per section: bound segment node i -> node i+1, jointed
+//    trailing legs (aft along the section chord for kJointChords local
+//    chords, then to infinity along the free stream).
+//  - Lifting-line condition at every control point, nonlinear in the local
+//    velocity V_i = V_inf + sum_j v_ij Gamma_j:
+//      R_i = 2 |V_i x dl_i| Gamma_i - |V_i|^2 CL_i(alpha_i) dS_i = 0,
+//      alpha_i = atan2(V_i . u_n, V_i . u_a)
+//    solved by Newton's method (analytic Jacobian) from the linearised
+//    solution. The section lift CL_i is linear (lift slope, zero-lift angle,
+//    parabolic camber: alpha_L0 = -2 m), or the polar table interpolated;
+//    trailing-edge flaps by the thin-airfoil flap effectiveness (Phillips,
+//    Mechanics of Flight, 2nd ed. 2010, sec. 1.7), times flap_efficiency.
+//  - Ground: every horseshoe mirrored in the same ground plane as the
+//    lattice's (images.hpp: parallel to the free stream, h below the root
+//    trailing edge), with the opposite circulation sense.
+//  - Forces: Kutta-Joukowski dF_i = rho Gamma_i V_i x dl_i (near field);
+//    induced drag also in the Trefftz plane.
+// Lengths in root chords inside, case units in the output; V_inf = 1.
+#pragma once
+
+#include <Eigen/Dense>
+#include <filesystem>
+#include <vector>
+
+#include "vlmfig/analysis.hpp"
+#include "vlmfig/case.hpp"
+#include "vlmfig/planform.hpp"
+#include "vlmfig/vec3.hpp"
+
+namespace vlmfig {
+
+// Joint length of the trailing legs, in local chords behind the quarter
+// chord (MachUpX's default; lifting_line README).
+inline constexpr double kJointChords = 0.15;
+// Newton stops when the largest circulation change is below this fraction
+// of the largest circulation (round-off of the 2N x 2N solve is ~1e-14).
+inline constexpr double kNewtonTolerance = 1e-12;
+inline constexpr int kNewtonMaxIterations = 50;
+// Fewer sections per half span than this draw a resolution warning (the
+// discretisation error of CL is then above ~0.1 %, docs/lifting-line.md).
+inline constexpr int kLiftingLineMinSections = 20;
+// [lattice] spanwise when a lifting-line case does not give it.
+inline constexpr int kLiftingLineDefaultSections = 40;
+
+struct LiftingLineSolution {
+  PlanformGeometry planform;  // root chords
+  // Full span, left tip to right tip, root chords.
+  std::vector<Vec3> nodes;         // 2N + 1 on the quarter-chord locus
+  std::vector<Vec3> control;       // 2N
+  std::vector<double> chord;       // at the control points
+  std::vector<double> area;        // dS_i = chord * |dl_i|
+  std::vector<double> alpha_deg;   // effective section angle of attack
+  std::vector<double> section_cl;  // at the local dynamic pressure
+  std::vector<Vec3> velocity;      // V_i at the control points (V_inf = 1)
+  Eigen::VectorXd gamma;           // circulation / (V_inf c_root)
+  Eigen::VectorXd gamma_linear;    // the linearised solution
+  Loads loads;
+  LiftingLineRecord record;
+  double rcond = 0.0;  // of the last Newton Jacobian (1-norm estimate)
+};
+
+// Throws AnalysisError / InputError like solve_point.
+LiftingLineSolution solve_lifting_line(const Case& c, const OperatingPoint& op);
+
+// The whole sweep with the lifting line (hooks: select and on_point).
+Result analyze_lifting_line(const Case& c, const AnalysisHooks& hooks = {});
+
+// Dispatch on c.method: analyze() for the vortex lattice, else the above.
+Result analyze_case(const Case& c, const AnalysisHooks& hooks = {});
+
+// Reads polar = FILE.csv into s (polar_alpha_deg, polar_CL, ...): a header
+// line naming the columns alpha_deg, CL[, CD, Cm] (any order), '#'
+// comments, at least two rows with alpha strictly increasing. Throws
+// std::invalid_argument with the rule broken ("line 4: ..."), the caller
+// names the key and value.
+void load_polar(const std::filesystem::path& file, SectionOptions& s);
+
+// The rules of [section] and of the lifting line's inputs (validate()
+// includes them): key, value, rule.
+std::vector<ValidationIssue> lifting_line_issues(const Case& c);
+
+}  // namespace vlmfig

@@ -350,7 +350,7 @@ LiftingLineSolution solve_lifting_line(const Case& c, const OperatingPoint& op) 
   // Trefftz plane: the trailing legs as 2-D vortices (nodes projected along
   // u_inf), strength Gamma_{k-1} - Gamma_k at node k; ground images with the
   // opposite sign. CDi = sum_i Gamma_i w_i |ds_i| / S with w_i the downwash
-  // (against the lift normal) at the segment midpoint.
+  // (against the lift normal).
   auto project = [&](Vec3 p) { return p - dot(p, uinf) * uinf; };
   std::vector<Vec3> q(un + 1), qi;
   std::vector<double> strength(un + 1);
@@ -361,7 +361,9 @@ LiftingLineSolution solve_lifting_line(const Case& c, const OperatingPoint& op) 
   }
   double cdt = 0.0;
   for (std::size_t i = 0; i < un; ++i) {
-    const Vec3 m = 0.5 * (q[i] + q[i + 1]), ds = q[i + 1] - q[i];
+    // At the projected control point (where the lifting-line condition and
+    // the near-field force are evaluated).
+    const Vec3 m = project(out.control[i]), ds = q[i + 1] - q[i];
     const double len = norm(ds);
     if (!(len > 0.0)) continue;
     const Vec3 nhat = (1.0 / len) * cross(uinf, ds);

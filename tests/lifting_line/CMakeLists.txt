@@ -1,0 +1,10 @@
+# The numerical lifting line against closed forms and the vortex lattice
+# (label lifting_line).
+add_executable(lifting_line_tests lifting_line_test.cpp)
+target_link_libraries(lifting_line_tests PRIVATE vlmfig::vlmfig GTest::gtest_main)
+set(_w -Wall -Wextra -Wpedantic)
+if(VLMFIG_WERROR)
+  list(APPEND _w -Werror)
+endif()
+target_compile_options(lifting_line_tests PRIVATE ${_w})
+gtest_discover_tests(lifting_line_tests PROPERTIES LABELS lifting_line DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,286 @@
+// The numerical lifting line (lifting_line.hpp) against closed forms and the
+// vortex lattice (ctest label lifting_line):
+//  1. elliptic wing vs Prandtl: CL = a0 alpha / (1 + a0/(pi A)), CDi =
+//     CL^2/(pi A), near field = Trefftz;
+//  2. rectangular wing vs the Glauert Fourier solution of Prandtl's equation;
+//  3. ground effect: image symmetry, Wieselsberger's ratio, and the
+//     difference from the vortex lattice explained by the chordwise
+//     (3/4-chord) ground effect the lifting line does not have;
+//  4. bad input.
+// Tolerances come from the resolution (Richardson estimates from N, 2N, 4N
+// sections) and from alpha: a flat wing's CL/alpha is even in alpha (the
+// wing at -alpha is the mirror image of the wing at +alpha, legs included),
+// so the nonlinear solve differs from the small-angle closed form by
+// O(alpha^2) (7.6e-5 at 0.5 deg).
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <string>
+
+#include "vlmfig/analysis.hpp"
+#include "vlmfig/io/toml_reader.hpp"
+#include "vlmfig/lifting_line.hpp"
+
+using namespace vlmfig;
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+constexpr double kDeg = kPi / 180.0;
+constexpr double kAlphaDeg = 0.5;
+const double kAlphaSquared = (kAlphaDeg * kDeg) * (kAlphaDeg * kDeg);
+
+Case wing(PlanformKind shape, double aspect, double taper, int sections, double alpha_deg = kAlphaDeg) {
+  Case c;
+  c.method = Method::lifting_line;
+  c.planform.shape = shape;
+  c.planform.root_chord = 1.0;
+  if (shape == PlanformKind::elliptic) {
+    c.planform.span = aspect * kPi / 4.0;  // A = 4 b / (pi c0)
+  } else {
+    // Straight unswept quarter-chord line: tan(Lambda_LE) = (1 - taper) / (4 s).
+    c.planform.tip_chord = taper;
+    c.planform.span = aspect * (1.0 + taper) / 2.0;
+    c.planform.leading_edge_sweep_deg = {std::atan((1.0 - taper) / (2.0 * c.planform.span)) / kDeg};
+  }
+  c.lattice.spanwise = sections;
+  c.flight.alpha_deg = {alpha_deg};
+  return c;
+}
+
+LiftingLineSolution solve(const Case& c, std::optional<double> h = std::nullopt) {
+  OperatingPoint op = operating_points(c).front();
+  op.height_over_span = h;
+  return solve_lifting_line(c, op);
+}
+
+struct Richardson {
+  double f3 = 0.0, value = 0.0, error = 0.0, order = 0.0;
+};
+template <class F>
+Richardson refine(F f, int n) {
+  const double f1 = f(n), f2 = f(2 * n), f3 = f(4 * n);
+  Richardson r;
+  r.f3 = f3;
+  r.order = std::log2(std::fabs((f1 - f2) / (f2 - f3)));
+  r.value = f3 + (f3 - f2) / (std::pow(2.0, r.order) - 1.0);
+  r.error = std::fabs(f3 - r.value);
+  EXPECT_LT(std::fabs(f2 - f3), std::fabs(f1 - f2)) << "not converging";
+  return r;
+}
+
+// Glauert's solution of Prandtl's equation for a rectangle (section slope
+// 2 pi), odd terms, collocation at theta_m = m pi / (2N): written here
+// independently of the engine (as in tests/unit/analytic_test.cpp).
+double glauert_rectangle(double aspect, int nterms) {
+  Eigen::MatrixXd m(nterms, nterms);
+  const Eigen::VectorXd rhs = Eigen::VectorXd::Ones(nterms);
+  for (int r = 0; r < nterms; ++r) {
+    const double th = (r + 1) * kPi / (2.0 * nterms);
+    for (int c = 0; c < nterms; ++c) {
+      const int n = 2 * c + 1;
+      m(r, c) = std::sin(n * th) * (2.0 * aspect / kPi + n / std::sin(th));
+    }
+  }
+  return kPi * aspect * m.partialPivLu().solve(rhs)(0);
+}
+}  // namespace
+
+TEST(LiftingLine, EllipticWingAgainstPrandtl) {
+  for (double A : {4.0, 8.0, 14.0}) {
+    const double a = kAlphaDeg * kDeg;
+    const double prandtl = 2.0 * kPi * a / (1.0 + 2.0 / A);
+    const Richardson cl = refine([&](int n) { return solve(wing(PlanformKind::elliptic, A, 0, n)).loads.CL; }, 20);
+    const LiftingLineSolution s = solve(wing(PlanformKind::elliptic, A, 0, 80));
+    const double cdi_closed = s.loads.CL * s.loads.CL / (kPi * A);
+    std::printf("elliptic A = %4.1f: CL(80) / Prandtl - 1 = %+.2e, extrapolated %+.2e (order %.2f, e_disc %.1e); "
+                "CDi / (CL^2/(pi A)) - 1 = %+.2e, Trefftz %+.2e; Newton %d steps\n",
+                A, cl.f3 / prandtl - 1.0, cl.value / prandtl - 1.0, cl.order, cl.error / prandtl,
+                s.record.CDi / cdi_closed - 1.0, s.record.CDi_trefftz / cdi_closed - 1.0, s.record.iterations);
+    EXPECT_TRUE(s.record.converged);
+    // Extrapolated: its own error is below the estimate at 80 sections;
+    // plus the O(alpha^2) of the nonlinear solve.
+    EXPECT_NEAR(cl.value / prandtl, 1.0, cl.error / prandtl + kAlphaSquared);
+    // At 80 sections: within twice the estimated discretisation error.
+    EXPECT_NEAR(cl.f3 / prandtl, 1.0, 2.0 * cl.error / prandtl + kAlphaSquared);
+    // Elliptic loading: induced drag of the (discrete) elliptic load, to the
+    // CL error squared's order plus alpha^2.
+    EXPECT_NEAR(s.record.CDi / cdi_closed, 1.0, 2.0 * cl.error / prandtl + kAlphaSquared);
+    EXPECT_NEAR(s.record.CDi_trefftz / cdi_closed, 1.0, 2.0 * cl.error / prandtl + kAlphaSquared);
+    // The downwash is uniform: the section lift coefficients become equal
+    // as the sections are refined (the spread at least halves from 40 to
+    // 80 sections) over the inner 90 % of the span. (The outermost sections
+    // divide a small circulation by a chord going to 0 and keep an O(1e-3)
+    // deviation that does not enter the wing's CL at the same order.)
+    auto spread = [](const LiftingLineSolution& x) {
+      double lo = 1e300, hi = -1e300;
+      for (std::size_t i = 0; i < x.section_cl.size(); ++i)
+        if (std::fabs(x.control[i].y) <= 0.9 * x.planform.semi_span)
+          lo = std::min(lo, x.section_cl[i]), hi = std::max(hi, x.section_cl[i]);
+      return (hi - lo) / hi;
+    };
+    const double s40 = spread(solve(wing(PlanformKind::elliptic, A, 0, 40))), s80 = spread(s);
+    std::printf("  section cl spread: 40 sections %.2e, 80 sections %.2e\n", s40, s80);
+    EXPECT_LT(s80, 0.5 * s40) << "section cl does not tend to uniform";
+  }
+}
+
+TEST(LiftingLine, RectangularWingAgainstGlauert) {
+  // Glauert's 80-term series is converged to 1e-4 relative (analytic_test);
+  // the lifting line converges more slowly on the rectangle (the tip's
+  // square-root load), hence a refinement from 40 sections.
+  constexpr double kSeries = 1e-4;
+  for (double A : {6.0, 10.0}) {
+    const double a = kAlphaDeg * kDeg;
+    const double glauert = glauert_rectangle(A, 80) * a;
+    const Richardson cl = refine([&](int n) { return solve(wing(PlanformKind::trapezoid, A, 1.0, n)).loads.CL; }, 40);
+    std::printf("rectangle A = %4.1f: CL(160) / Glauert - 1 = %+.2e, extrapolated %+.2e (order %.2f, e_disc %.1e)\n",
+                A, cl.f3 / glauert - 1.0, cl.value / glauert - 1.0, cl.order, cl.error / glauert);
+    EXPECT_NEAR(cl.value / glauert, 1.0, cl.error / glauert + kSeries + kAlphaSquared);
+  }
+}
+
+TEST(LiftingLine, NearFieldAndTrefftzDragAgreeOnTaperedAndTwistedWings) {
+  // Both are the induced drag of the same vortex system: on a wing with a
+  // straight unswept quarter-chord line the near-field velocity at the bound
+  // line is half the Trefftz-plane velocity of the same legs, up to the
+  // legs' departure from one plane (along the free stream and the twisted
+  // chords): second order in the angles, bound (alpha + |twist|)^2 (the
+  // wing at -alpha with the twist reversed is the mirror image), plus the
+  // resolution. (On a swept, kinked quarter-chord line they differ by more
+  // and the near-field value does not converge: docs/lifting-line.md.)
+  Case c = wing(PlanformKind::trapezoid, 9.0, 0.4, 80);
+  c.surface.twist_tip_deg = -3.0;
+  const double angles = (kAlphaDeg + 3.0) * kDeg;
+  const Richardson cl = refine([&](int n) {
+    Case d = c;
+    d.lattice.spanwise = n;
+    return solve(d).loads.CL;
+  }, 20);
+  const LiftingLineSolution s = solve(c);
+  std::printf("tapered 0.4, A = 9, twist -3 deg: CDi near field %.6e, Trefftz %.6e (ratio - 1 = %+.2e)\n",
+              s.record.CDi, s.record.CDi_trefftz, s.record.CDi / s.record.CDi_trefftz - 1.0);
+  EXPECT_NEAR(s.record.CDi / s.record.CDi_trefftz, 1.0, 2.0 * cl.error / std::fabs(cl.f3) + angles * angles);
+}
+
+TEST(LiftingLine, MirrorSymmetricAndLinearInFlapAndTwist) {
+  // Symmetric load (the two halves are solved as independent unknowns):
+  // round-off of a 2N x 2N solve, 1e-12 relative.
+  Case c = wing(PlanformKind::trapezoid, 8.0, 0.5, 30, 4.0);
+  c.planform.leading_edge_sweep_deg = {25.0};
+  c.planform.dihedral_deg = 5.0;
+  const LiftingLineSolution s = solve(c, 0.3);
+  const auto n = s.gamma.size();
+  for (Eigen::Index i = 0; i < n / 2; ++i)
+    EXPECT_NEAR(s.gamma(i), s.gamma(n - 1 - i), 1e-12 * s.gamma.cwiseAbs().maxCoeff());
+  // A full-chord "flap" over the whole span (hinge on the leading edge,
+  // effectiveness 1) is the same as raising alpha by its deflection on a
+  // flat unswept wing: exact identity of the section angles, 1e-12.
+  Case f = wing(PlanformKind::trapezoid, 8.0, 1.0, 30, 2.0);
+  f.flaps.push_back({FlapEdge::trailing, {{{0.0, 0.0}, {0.0, 4.0}}}, {1.5}});
+  Case g = wing(PlanformKind::trapezoid, 8.0, 1.0, 30, 2.0);
+  g.surface.twist_tip_deg = 0.0;
+  const double cl_flap = solve_lifting_line(f, operating_points(f).front()).loads.CL;
+  // Same angle to the chord through twist: a uniform twist is not a [surface]
+  // input, so compare with alpha + 1.5 deg minus the leg tilt: linear
+  // solution (CL_linear) only, where the legs' direction does not enter.
+  g.flight.alpha_deg = {3.5};
+  const LiftingLineSolution sf = solve_lifting_line(f, operating_points(f).front());
+  const LiftingLineSolution sg = solve(g);
+  std::printf("full-chord flap 1.5 deg at alpha 2: CL %.6f (linear %.6f); alpha 3.5: CL %.6f (linear %.6f)\n", cl_flap,
+              sf.record.CL_linear, sg.loads.CL, sg.record.CL_linear);
+  // The linearised solutions differ only through the legs' direction
+  // (alpha 2 vs 3.5 deg): first order in the 1.5 deg difference times the
+  // angle, bound 3.5 deg x 1.5 deg.
+  EXPECT_NEAR(sf.record.CL_linear / sg.record.CL_linear, 1.0, 3.5 * kDeg * 1.5 * kDeg);
+}
+
+TEST(LiftingLine, GroundEffectAgainstWieselsbergerAndTheLattice) {
+  // Wieselsberger's ratio of induced drag in and out of ground effect at the
+  // same CL, 1 - (1 - 1.32 h/b)/(1.05 + 7.4 h/b), stated for 0.033 < h/b <
+  // 0.25 (lifting_line README): a fit to image-vortex results for
+  // elliptic loading. Phillips & Hunsaker (2013) find the numerical lifting
+  // line within a few per cent of it; asserted: within 2 % of the drag
+  // reduction 1 - ratio (the fit carries 2-3 digits: 7.4 +- 0.05 alone moves
+  // 1 - ratio by up to 0.7 % at h/b = 0.25; project allowance 2 %).
+  const double A = 8.0;
+  for (double hb : {0.05, 0.1, 0.15, 0.25}) {
+    // alpha 0.5 deg: the lifting line stays at h (root trailing edge) to
+    // 0.75 c sin(alpha) / b = 2e-4 b.
+    const Case c = wing(PlanformKind::elliptic, A, 0, 60, 0.5);
+    const LiftingLineSolution fa = solve(c), ge = solve(c, hb);
+    // Same CL: CDi scales as CL^2 for a fixed load shape (linear sections).
+    const double ratio = (ge.record.CDi / (ge.loads.CL * ge.loads.CL)) / (fa.record.CDi / (fa.loads.CL * fa.loads.CL));
+    const double wiesel = 1.0 - (1.0 - 1.32 * hb) / (1.05 + 7.4 * hb);
+    std::printf("elliptic A = 8, h/b = %.3f: CDi_GE/CDi_inf at equal CL = %.4f (Trefftz %.4f), Wieselsberger %.4f; "
+                "CL_GE/CL_inf at equal alpha %.4f\n",
+                hb, ratio,
+                (ge.record.CDi_trefftz / (ge.loads.CL * ge.loads.CL)) /
+                    (fa.record.CDi_trefftz / (fa.loads.CL * fa.loads.CL)),
+                wiesel, ge.loads.CL / fa.loads.CL);
+    EXPECT_NEAR(1.0 - ratio, 1.0 - wiesel, 0.02 * (1.0 - wiesel)) << hb;
+  }
+}
+
+TEST(LiftingLine, GroundEffectDifferenceFromTheLatticeIsTheChordwiseTerm) {
+  // The lattice collocates at the 3/4-chord point, the lifting line at the
+  // bound vortex. In 2-D thin-airfoil theory with one vortex at c/4 and
+  // tangency at 3c/4 (Pistolesi), the ground image raises the lift by the
+  // factor 1 + (c/4h)^2 to leading order in c/h; the lifting line lacks this
+  // term. In 3-D it acts on the section's angle, so the wing's lift ratio
+  // gains (CL_alpha / a0) (c/4h)^2. Asserted: the lattice's lift ratio minus
+  // the lifting line's equals that, with the mean chord, to the first
+  // neglected order (relative c/4h) plus 2e-3 for the resolution of the two
+  // ratios (each engine's ratio converges to ~1e-3 at these grids).
+  for (double A : {6.0, 14.0})
+    for (double taper : {1.0, 0.4})
+      for (double hb : {0.1, 0.25, 1.0}) {
+        const double alpha = 2.0;
+        Case ll = wing(PlanformKind::trapezoid, A, taper, 40, alpha);
+        Case vl = ll;
+        vl.method = Method::vortex_lattice;
+        vl.lattice = {6, 40, Spacing::cosine};
+        vl.wake.model = WakeModel::flat;
+        const double r_ll = solve(ll, hb).loads.CL / solve(ll).loads.CL;
+        OperatingPoint op = operating_points(vl).front();
+        const double cl_vl_inf = solve_point(vl, op).loads.CL;
+        op.height_over_span = hb;
+        const double r_vl = solve_point(vl, op).loads.CL / cl_vl_inf;
+        const double cbar = (1.0 + taper) / 2.0;  // root chords
+        const double h = hb * A * cbar;             // b = A cbar
+        const double e = cbar / (4.0 * h);
+        const double slope_ratio = solve(ll).loads.CL / (2.0 * kPi * alpha * kDeg);
+        const double predicted = slope_ratio * e * e;
+        std::printf("A = %4.1f taper %.1f h/b = %.2f: CL_GE/CL_inf lifting line %.4f, lattice %.4f, difference %.4f, "
+                    "chordwise term %.4f\n",
+                    A, taper, hb, r_ll, r_vl, r_vl - r_ll, predicted);
+        EXPECT_NEAR(r_vl - r_ll, predicted, predicted * e * 2.0 + 2e-3) << A << " " << taper << " " << hb;
+      }
+}
+
+TEST(LiftingLine, BadInputIsRefusedWithKeyValueAndRule) {
+  auto err = [](const std::string& t) {
+    try {
+      (void)io::parse_case(t);
+    } catch (const io::CaseError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string w = "[planform]\nshape = \"trapezoid\"\nspan = 8\ntip_chord = 1\n";
+  EXPECT_EQ(err(w + "[model]\nmethod = \"panel\"\n"),
+            "model.method = \"panel\": must be \"vortex_lattice\" or \"lifting_line\"");
+  EXPECT_EQ(err(w + "[model]\nmethod = \"lifting_line\"\n[section]\nlift_slope_per_rad = -1\n"),
+            "section.lift_slope_per_rad = -1: must be finite and > 0");
+  EXPECT_NE(err(w + "[model]\nmethod = \"lifting_line\"\n[section]\npolar = \"no-such-file.csv\"\n")
+                .find("section.polar = 'no-such-file.csv': cannot be read"),
+            std::string::npos);
+  EXPECT_NE(err(w + "[model]\nmethod = \"lifting_line\"\n[[flaps]]\nedge = \"leading\"\nhinge = [[0.1, 0], [0.2, 2]]\n")
+                .find("the lifting line takes trailing-edge flaps only"),
+            std::string::npos);
+  // Default resolution when [lattice] spanwise is not given.
+  const Case c = io::parse_case(w + "[model]\nmethod = \"lifting_line\"\n");
+  EXPECT_EQ(c.lattice.spanwise, kLiftingLineDefaultSections);
+}

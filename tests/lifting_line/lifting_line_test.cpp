@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "vlmfig/analysis.hpp"
 #include "vlmfig/io/toml_reader.hpp"
@@ -245,9 +246,11 @@ TEST(LiftingLine, GroundEffectDifferenceFromTheLatticeIsTheChordwiseTerm) {
         vl.wake.model = WakeModel::flat;
         const double r_ll = solve(ll, hb).loads.CL / solve(ll).loads.CL;
         OperatingPoint op = operating_points(vl).front();
-        const double cl_vl_inf = solve_point(vl, op).loads.CL;
+        // The lattice's attached-flow (potential) lift: the suction analogy's
+        // vortex lift has no counterpart in the lifting line.
+        const double cl_vl_inf = solve_point(vl, op).loads.CL_potential;
         op.height_over_span = hb;
-        const double r_vl = solve_point(vl, op).loads.CL / cl_vl_inf;
+        const double r_vl = solve_point(vl, op).loads.CL_potential / cl_vl_inf;
         const double cbar = (1.0 + taper) / 2.0;  // root chords
         const double h = hb * A * cbar;             // b = A cbar
         const double e = cbar / (4.0 * h);
@@ -283,4 +286,63 @@ TEST(LiftingLine, BadInputIsRefusedWithKeyValueAndRule) {
   // Default resolution when [lattice] spanwise is not given.
   const Case c = io::parse_case(w + "[model]\nmethod = \"lifting_line\"\n");
   EXPECT_EQ(c.lattice.spanwise, kLiftingLineDefaultSections);
+}
+
+TEST(LiftingLine, PolarTableReproducesTheLinearSectionAndIsRefusedOutsideItsRange) {
+  // A polar that is the linear section 2 pi (alpha + 2 deg), tabulated every
+  // 2 deg from -12 to 12: piecewise-linear interpolation of a straight line
+  // is exact, so the two solutions agree to the Newton tolerance (1e-10 on CL,
+  // printed-digit round-off of the table: 17 digits).
+  const std::string file = "lifting_line_test_polar.csv";  // in the test's working directory
+  {
+    std::FILE* f = std::fopen(file.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fprintf(f, "# linear section\nalpha_deg,CL\n");
+    for (int a = -12; a <= 12; a += 2) std::fprintf(f, "%d,%.17g\n", a, 2.0 * kPi * (a + 2.0) * kDeg);
+    std::fclose(f);
+  }
+  const std::string w = "[planform]\nshape = \"trapezoid\"\nspan = 8\ntip_chord = 1\n[model]\nmethod = \"lifting_line\"\n"
+                        "[lattice]\nspanwise = 30\n[flight]\nalpha_deg = 3\n";
+  const Case p = io::parse_case(w + "[section]\npolar = \"" + file + "\"\n");
+  const Case l = io::parse_case(w + "[section]\nzero_lift_alpha_deg = -2\n");
+  const LiftingLineSolution sp = solve_lifting_line(p, operating_points(p).front());
+  const LiftingLineSolution sl = solve_lifting_line(l, operating_points(l).front());
+  EXPECT_NEAR(sp.loads.CL, sl.loads.CL, 1e-10);
+  EXPECT_EQ(sp.record.CD_profile, 0.0) << "no CD column";
+  Case high = p;
+  high.flight.alpha_deg = {15.0};
+  EXPECT_THROW((void)solve_lifting_line(high, operating_points(high).front()), InputError);
+  std::remove(file.c_str());
+}
+
+TEST(LiftingLine, LatticeBelowTheLiftingLineByAGapClosingLikeOneOverA) {
+  // Free air, rectangles: the lattice's potential lift (the suction
+  // analogy's vortex lift has no counterpart in the lifting line) lies below
+  // the lifting line by a gap that closes like C / A (the tip regions, about
+  // a chord wide, carry a chordwise-varying load the lifting line lacks:
+  // tests/unit/analytic_test.cpp, lattice vs the Glauert series). Asserted as
+  // there: gap > 0 and A * gap the same at A = 6, 10, 14 to within the sum
+  // of the two lattice discretisation errors scaled by A (Richardson, 6 x
+  // 20/40/80 cosine strips); C itself is printed, not prescribed.
+  const double alpha = 2.0;
+  std::vector<double> c, err;
+  for (double A : {6.0, 10.0, 14.0}) {
+    const double ll = solve(wing(PlanformKind::trapezoid, A, 1.0, 80, alpha)).loads.CL;
+    const Richardson vl = refine(
+        [&](int n) {
+          Case v = wing(PlanformKind::trapezoid, A, 1.0, 80, alpha);
+          v.method = Method::vortex_lattice;
+          v.lattice = {6, n, Spacing::cosine};
+          v.wake.model = WakeModel::flat;
+          return solve_point(v, operating_points(v).front()).loads.CL_potential;
+        },
+        20);
+    const double gap = 1.0 - vl.value / ll;
+    c.push_back(A * gap);
+    err.push_back(A * vl.error / ll);
+    std::printf("rectangle A = %4.1f: lifting line %.5f, lattice (extrapolated) %.5f +- %.1e: gap %.4f, A x gap %.3f +- %.3f\n",
+                A, ll, vl.value, vl.error, gap, c.back(), err.back());
+    EXPECT_GT(gap, 0.0) << A;
+  }
+  for (std::size_t i = 0; i + 1 < c.size(); ++i) EXPECT_NEAR(c[i], c.back(), err[i] + err.back());
 }

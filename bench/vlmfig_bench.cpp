@@ -6,6 +6,8 @@
 #include <random>
 
 #include "vlmfig/analysis.hpp"
+#include "vlmfig/flapping.hpp"
+#include "vlmfig/lifting_line.hpp"
 #include "vlmfig/influence.hpp"
 #include "vlmfig/kernels.hpp"
 #include "vlmfig/parallel.hpp"
@@ -95,5 +97,31 @@ void BM_StationVelocities(benchmark::State& state) {
 BENCHMARK(BM_StationVelocities)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+// One lifting-line point (issue 14 target: a 100-section solve well under
+// 10 ms): rectangle A = 8 at 4 deg, Arg = sections per half span (50 = 100
+// sections), free air and h/b = 0.2.
+void BM_LiftingLine(benchmark::State& state) {
+  vlmfig::Case c;
+  c.method = vlmfig::Method::lifting_line;
+  c.planform.shape = vlmfig::PlanformKind::trapezoid;
+  c.planform.span = 8.0;
+  c.planform.tip_chord = 1.0;
+  c.planform.leading_edge_sweep_deg = {0.0};
+  c.lattice.spanwise = static_cast<int>(state.range(0));
+  c.flight.alpha_deg = {4.0};
+  vlmfig::OperatingPoint op = vlmfig::operating_points(c).front();
+  if (state.range(1)) op.height_over_span = 0.2;
+  for (auto _ : state) benchmark::DoNotOptimize(vlmfig::solve_lifting_line(c, op).loads.CL);
+}
+BENCHMARK(BM_LiftingLine)->Args({50, 0})->Args({50, 1})->Args({100, 0})->Unit(benchmark::kMillisecond);
+
+// The flapping study on the fine grid (N = 199, 100 steps; target: the whole
+// table in under a minute). Only the plunge cycle exists so far.
+void BM_FlappingPlunge(benchmark::State& state) {
+  const vlmfig::FlappingOptions o;
+  for (auto _ : state) benchmark::DoNotOptimize(vlmfig::solve_flapping(o).ideal_propulsive_efficiency);
+}
+BENCHMARK(BM_FlappingPlunge)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

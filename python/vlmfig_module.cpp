@@ -17,6 +17,7 @@
 
 #include "vlmfig/analysis.hpp"
 #include "vlmfig/case.hpp"
+#include "vlmfig/lifting_line.hpp"
 #include "vlmfig/io/toml_reader.hpp"
 #include "vlmfig/io/writers.hpp"
 #include "vlmfig/model.hpp"
@@ -321,7 +322,7 @@ py::dict run(const py::object& case_obj, const std::optional<std::string>& varia
   vlmfig::Result r;
   {
     py::gil_scoped_release nogil;
-    r = vlmfig::analyze(c);
+    r = vlmfig::analyze_case(c);  // [model] method: lattice or lifting line
   }
   // write_json refuses a non-finite number anywhere (names the field): the
   // same rule as the CLI's output.
@@ -365,6 +366,9 @@ py::dict solve_one(const py::object& case_obj, const std::optional<double>& alph
   }
   const auto issues = vlmfig::validate(c);
   if (!issues.empty()) throw vlmfig::io::CaseError(issues.front().key, issues.front().message);
+  if (c.method == vlmfig::Method::lifting_line)
+    throw vlmfig::io::CaseError("model.method", "solve_point returns the lattice's geometry and wake: for "
+                                                "method = \"lifting_line\" use run()");
   const auto ops = vlmfig::operating_points(c);
   if (ops.size() != 1)
     throw vlmfig::io::CaseError("", "the case sweeps " + std::to_string(ops.size()) +

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "vlmfig/analysis.hpp"
+#include "vlmfig/flapping.hpp"
 #include "vlmfig/io/toml_reader.hpp"
 #include "vlmfig/lifting_line.hpp"
 
@@ -345,4 +346,34 @@ TEST(LiftingLine, LatticeBelowTheLiftingLineByAGapClosingLikeOneOverA) {
     EXPECT_GT(gap, 0.0) << A;
   }
   for (std::size_t i = 0; i + 1 < c.size(); ++i) EXPECT_NEAR(c[i], c.back(), err[i] + err.back());
+}
+
+TEST(Flapping, PlungingRectangularWingReproducesTheSeedsFirstRow) {
+  // Seed (AIAA 2013-2921 slides), rectangular wing A = 14, mean CL 0.6269,
+  // mean CDi = -0.01 (thrust balancing CDp = 0.01), pure plunging: ideal
+  // propulsive efficiency 76.5 %, mean flapping-power coefficient 0.02614,
+  // rms flapping rate 0.1323, fine grid N = 199, 100 time steps. Tolerance:
+  // half a unit of the last printed digit.
+  FlappingOptions o;  // defaults: the seed's case
+  const FlappingResult r = solve_flapping(o);
+  std::printf("plunge, N = 199, 100 steps: eta %.4f %%, mean CPf %.6f, p_rms %.5f, alpha_root %.4f deg, C_LA %.4f, "
+              "kappa_D %.5f\n",
+              100.0 * r.ideal_propulsive_efficiency, r.mean_power_coefficient, r.rms_flapping_rate,
+              r.alpha_root_rad / kDeg, r.lift_amplitude, r.induced_drag_factor);
+  EXPECT_NEAR(r.ideal_propulsive_efficiency, 0.765, 0.0005);
+  EXPECT_NEAR(r.mean_power_coefficient, 0.02614, 0.000005);
+  EXPECT_NEAR(r.rms_flapping_rate, 0.1323, 0.00005);
+  // The two conditions the amplitude and root angle were solved for hold on
+  // the sampled cycle (round-off of a 100-step mean, 1e-12).
+  EXPECT_NEAR(r.mean_CL, 0.6269, 1e-12);
+  EXPECT_NEAR(r.mean_CDi, -0.01, 1e-12);
+  // The coarse grid (N = 39, 50 steps) agrees with the fine one to the
+  // seed's stated 0.03 % (README: 76.47 % vs 76.50 %), within 0.1 %.
+  o.fourier_terms = 39;
+  o.time_steps = 50;
+  const FlappingResult c = solve_flapping(o);
+  EXPECT_NEAR(c.ideal_propulsive_efficiency / r.ideal_propulsive_efficiency, 1.0, 1e-3);
+  // Rows 2 and 3 (twisting cycles) are not implemented: refused by name.
+  o.cycle = FlappingCycle::optimum_twist;
+  EXPECT_THROW((void)solve_flapping(o), std::invalid_argument);
 }

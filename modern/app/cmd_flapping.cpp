@@ -1,29 +1,72 @@
-// vlmfig flapping CASE.toml [-o FILE]: quasi-steady flapping study
+// vlmfig flapping CASE.toml [-o FILE] [--svg FILE]: quasi-steady flapping study
 // (flapping.hpp; docs/lifting-line.md).
+#include <cstdio>
 #include <iostream>
 #include <memory>
 
 #include "commands.hpp"
 #include "output.hpp"
+#include "vlmfig/case.hpp"
 #include "vlmfig/flapping.hpp"
+#include "vlmfig/plot/svg.hpp"
 
 namespace vlmfig::cli {
 namespace {
 
 struct FlappingCliOptions {
-  std::string case_file, output;
+  std::string case_file, output, svg;
 };
+
+// CL, CDi and CPf over one cycle (the seed's figures), three panels.
+std::string cycle_svg(const vlmfig::FlappingResult& r, const std::string& title) {
+  vlmfig::plot::Figure f;
+  f.title = title;
+  f.columns = 3;
+  auto panel = [&](const char* id, const char* name, const std::vector<double>& y) {
+    vlmfig::plot::Panel p;
+    p.id = id;
+    p.title = name;
+    p.x_label = "t / tau";
+    p.y_label = name;
+    vlmfig::plot::Series s;
+    s.id = id;
+    s.label = name;
+    s.x = r.time;
+    s.y = y;
+    s.style = vlmfig::plot::Style::line;
+    p.series.push_back(s);
+    f.panels.push_back(p);
+  };
+  panel("CL", "CL", r.CL);
+  panel("CDi", "CDi", r.CDi);
+  panel("CPf", "CPf", r.CPf);
+  char note[200];
+  std::snprintf(note, sizeof note, "ideal propulsive efficiency %.2f %%, mean CPf %.5f, p_rms %.4f",
+                100.0 * r.ideal_propulsive_efficiency, r.mean_power_coefficient, r.rms_flapping_rate);
+  f.notes.push_back(note);
+  return vlmfig::plot::render_svg(f);
+}
 
 std::pair<CLI::App*, Runner> add_flapping(CLI::App& app, const Context&) {
   auto o = std::make_shared<FlappingCliOptions>();
   CLI::App* cmd = app.add_subcommand("flapping", "quasi-steady flapping-wing propulsive efficiency ([flapping] case)");
   cmd->add_option("case", o->case_file, "flapping case file (TOML, a [flapping] table)")->required();
   cmd->add_option("-o,--output", o->output, "output file (JSON; default: stdout)");
+  cmd->add_option("--svg", o->svg, "also write CL, CDi and CPf over the cycle as an SVG figure");
   return {cmd, [o] {
             try {
               const vlmfig::FlappingOptions opt = vlmfig::read_flapping_file(o->case_file);
               const vlmfig::FlappingResult r = vlmfig::solve_flapping(opt);
               Output out(o->output);
+              if (!o->svg.empty()) {
+                try {
+                  vlmfig::plot::write_file_atomic(o->svg, cycle_svg(r, "flapping cycle, A = " +
+                                                                         vlmfig::format_number(opt.aspect_ratio)));
+                } catch (const std::runtime_error& e) {
+                  std::cerr << "vlmfig: --svg: " << e.what() << "\n";
+                  return 2;
+                }
+              }
               out.commit(vlmfig::flapping_json(opt, r));
               return 0;
             } catch (const std::invalid_argument& e) {

@@ -1,6 +1,7 @@
 # The tutorial (docs/tutorial.md): its ```sh tutorial blocks run against the
 # built CLI, and the committed figures/tables under docs/tutorial/ must be
-# what they produce (label tutorial; about 30 s on 2 cores).
+# what they produce, and the numbers its prose quotes must be what the runs give
+# (tests/tutorial/check_prose.py; label tutorial; about 30 s on 2 cores).
 find_program(VLMFIG_BASH bash)
 if(VLMFIG_BASH)
   add_test(NAME tutorial_commands_and_figures

@@ -8,9 +8,11 @@
 # working directory plays docs/tutorial/), with BIN_DIR first on PATH. Any
 # non-zero exit fails. Then every file the commands wrote under figures/ and
 # results/ must be byte-identical to the committed docs/tutorial/figures/ and
-# docs/tutorial/results/, and the two file sets must be equal. --update
-# copies the fresh outputs over the committed ones instead (after a change of
-# the numerics; review the diff).
+# docs/tutorial/results/, and the two file sets must be equal; and every
+# number the prose quotes from a run (marked <!--= expression -->) must be
+# what the fresh results give (tests/tutorial/check_prose.py). --update
+# copies the fresh outputs over the committed ones instead and rewrites the
+# quoted numbers from them (after a change of the numerics; review the diff).
 set -euo pipefail
 root=$(cd "$1" && pwd)
 bin=$(cd "$2" && pwd)
@@ -42,7 +44,8 @@ if [ "$update" = "--update" ]; then
     rm -rf "${src:?}/$d"
     [ -d "$work/$d" ] && cp -r "$work/$d" "$src/$d"
   done
-  echo "run_tutorial: updated docs/tutorial/figures and docs/tutorial/results"
+  python3 "$root/tests/tutorial/check_prose.py" "$doc" "$work/results" --update
+  echo "run_tutorial: updated docs/tutorial/figures, docs/tutorial/results and the numbers quoted in docs/tutorial.md"
   exit 0
 fi
 
@@ -62,6 +65,10 @@ for d in figures results; do
     fi
   done
 done
+if ! python3 "$root/tests/tutorial/check_prose.py" "$doc" "$work/results"; then
+  echo "run_tutorial: docs/tutorial.md quotes numbers the program no longer gives (listed above)" >&2
+  status=1
+fi
 if [ $status -ne 0 ]; then
   echo "run_tutorial: regenerate with: bash tests/tutorial/run_tutorial.sh . build/bin --update (and review the diff)" >&2
 else

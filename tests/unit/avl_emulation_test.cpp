@@ -49,11 +49,17 @@ struct LatticeSpec {
 // Lift ratios CL(h)/CL(inf) of the emulated system on the pointed 70 deg
 // delta (semi-span tan 20 deg, root chord 1): {sum Gamma dy, near-field}.
 struct Ratios {
-  double circulation, near_field;
+  double circulation, near_field, images_only;
 };
 
 struct Lift {
   double circulation, near_field;
+  // VLM-FIG's reference potential lift (Model::potential_force_near_field,
+  // loads.hpp), built here independently: sum over bound vortices of the
+  // body-normal Kutta-Joukowski force Gamma ((V + v_ground) x l) . n, times
+  // cos a, v_ground the velocity the ground images alone induce at the
+  // bound-vortex midpoint (in free air eq. 2.25: Gamma l_y cos^2 a).
+  double images_only;
 };
 
 Lift emulate(const LatticeSpec& ls, Legs legs, double alpha_deg, double h_over_b) {
@@ -111,12 +117,30 @@ Lift emulate(const LatticeSpec& ls, Legs legs, double alpha_deg, double h_over_b
   const Eigen::VectorXd g = vlmfig::test::solve(sys, v);
   double circ = 0.0;
   for (std::size_t q = 0; q < dy.size(); ++q) circ += g(static_cast<Eigen::Index>(q)) * dy[q];
-  return {circ, vlmfig::test::bound_force(sys, g, v).z};
+  // with_images order for planes {symmetry, ground}: [real, mirror, ground
+  // image of real, ground image of mirror]; the last two are the ground's.
+  std::vector<std::vector<std::pair<Horseshoe, double>>> sets;
+  for (const Horseshoe& hs : sys.shoes) sets.push_back(vlmfig::test::with_images(hs, sys.planes));
+  const Vec3 n{std::sin(a), 0.0, std::cos(a)};
+  double images_only = 0.0;
+  for (std::size_t k = 0; k < sys.shoes.size(); ++k) {
+    const Horseshoe& hs = sys.shoes[k];
+    const Vec3 pa = hs.p[hs.bound], pb = hs.p[hs.bound + 1];
+    const Vec3 mid = 0.5 * (pa + pb);
+    Vec3 vel = v;
+    if (h_over_b > 0.0)
+      for (std::size_t c = 0; c < sys.shoes.size(); ++c)
+        for (std::size_t i = 2; i < sets[c].size(); ++i)
+          vel += g(static_cast<Eigen::Index>(c)) * sets[c][i].second *
+                 vlmfig::test::polyline_velocity(sets[c][i].first, mid, nullptr, kInfluenceCutoffs);
+    images_only += g(static_cast<Eigen::Index>(k)) * dot(cross(vel, pb - pa), n) * std::cos(a);
+  }
+  return {circ, vlmfig::test::bound_force(sys, g, v).z, images_only};
 }
 
 Ratios ratios(const LatticeSpec& ls, Legs legs, double alpha_deg, double h_over_b, const Lift& free) {
   const Lift l = emulate(ls, legs, alpha_deg, h_over_b);
-  return {l.circulation / free.circulation, l.near_field / free.near_field};
+  return {l.circulation / free.circulation, l.near_field / free.near_field, l.images_only / free.images_only};
 }
 
 std::map<double, double> avl_t_ratios() {
@@ -163,15 +187,19 @@ TEST(AvlEmulation, SurfaceLegsEmulationReproducesVlmfig) {
     const double v = vlmfig_ratio(h, false);
     std::printf("h/b %.1f: vlmfig CLp ratio %.6f, emulation (surface legs, 10x10 uniform) %.6f\n", h, v, r.circulation);
     EXPECT_NEAR(r.circulation, v, 1e-9) << h;
-    // With potential_force_near_field vlmfig adds only the ground images'
-    // velocity to the free stream; the emulation's near-field force also
-    // has the wing's own induced velocity, whose effect on CLp at 10 deg in
-    // free air is second order (0.4 % of CLp on this wing, flat wake along
-    // the free stream) and largely cancels in the ratio: agreement to 0.5 %
-    // of the ratio (vs the 4-20 % increment differences this test is about).
+    // With potential_force_near_field vlmfig adds the ground images'
+    // velocity to the free stream (loads.hpp). The emulation builds that
+    // force independently (Lift::images_only) on the same discrete problem:
+    // agreement to the same round-off as the circulation ratio. (Before
+    // issue 13 this compared with the emulation's full near-field force and
+    // a 0.5 % tolerance set beside a 0.4 % neglected term.) NOTE for issue
+    // 12: if the reference force takes every induced velocity, compare with
+    // r.near_field's body-normal form instead; this assertion will say so.
     const double vn = vlmfig_ratio(h, true);
-    std::printf("h/b %.1f: vlmfig near-field CLp ratio %.6f, emulation near-field %.6f\n", h, vn, r.near_field);
-    EXPECT_NEAR(vn, r.near_field, 0.005 * r.near_field) << h;
+    std::printf("h/b %.1f: vlmfig near-field CLp ratio %.9f, emulation (ground images only) %.9f, full near field %.6f\n",
+                h, vn, r.images_only, r.near_field);
+    EXPECT_NEAR(vn, r.images_only, 1e-9) << h << ": vlmfig's potential force in ground effect is not the body-normal "
+                                         << "Kutta-Joukowski force with the ground images' velocity";
   }
 }
 
@@ -184,31 +212,59 @@ TEST(AvlEmulation, HorizontalLegsReproduceAvlModelT) {
   // the 20 x 20 vs 5 x 4 one). AVL's CL is
   // the near-field force on the bound vortices: compared as such (the
   // sum Gamma dy ratio is printed beside it).
-  // Band: issue 4's +-30 % of AVL's increment.
-  constexpr double kBand = 0.30;
+  // Issue 13: no band chosen after seeing the numbers. Measured here:
+  //  - the lift definition's effect (sum Gamma dy vs near-field, same legs,
+  //    same lattice), the legs' effect (horizontal vs surface legs, same
+  //    force), and what the near-field emulation of AVL's own model (its
+  //    legs, its lattice) leaves unexplained against AVL T (printed: at
+  //    h/b 0.1 about 0.015 in the ratio, several times AVL's printing plus
+  //    the emulation's 20 x 20 vs 14 x 14 change, so AVL's model T differs
+  //    from this emulation in some detail not identified here);
+  //  - asserted: the definition's effect exceeds the legs' effect and the
+  //    unexplained residual (the file's finding), and VLM-FIG's reference
+  //    ratio is as close to AVL T as the emulation of AVL's own model, up to
+  //    the links between them (lattice, force definition, legs), each
+  //    computed here: the tolerance of the reference variant against AVL T.
   const std::map<double, double> avl = avl_t_ratios();
   ASSERT_EQ(avl.size(), 5u);
-  const LatticeSpec avl_lattice{20, 20, true};
+  const LatticeSpec avl_lattice{20, 20, true}, coarser{14, 14, true}, ours{10, 10, false};
   const Lift free_t = emulate(avl_lattice, Legs::avl_horizontal, 10.0, 0.0);
   const Lift free_s = emulate(avl_lattice, Legs::along_surface, 10.0, 0.0);
-  for (double h : {0.2, 0.3, 0.5}) {
+  const Lift free_c = emulate(coarser, Legs::avl_horizontal, 10.0, 0.0);
+  const Lift free_o = emulate(ours, Legs::along_surface, 10.0, 0.0);
+  for (double h : {0.1, 0.2, 0.3, 0.5}) {
     const Ratios t = ratios(avl_lattice, Legs::avl_horizontal, 10.0, h, free_t);
     const Ratios sl = ratios(avl_lattice, Legs::along_surface, 10.0, h, free_s);
+    const Ratios tc = ratios(coarser, Legs::avl_horizontal, 10.0, h, free_c);
+    const Ratios so = ratios(ours, Legs::along_surface, 10.0, h, free_o);
     const double avl_inc = avl.at(h) - 1.0;
+    const double vr = vlmfig_ratio(h, true);
     std::printf("h/b %.1f: AVL T %.3f | emulated horizontal legs: near-field %.4f (increment ratio %.3f), "
                 "sum Gamma dy %.4f (%.3f) | surface legs: near-field %.4f (%.3f), sum Gamma dy %.4f (%.3f) | "
                 "vlmfig 10x10 %.4f (%.3f)\n",
                 h, avl.at(h), t.near_field, (t.near_field - 1.0) / avl_inc, t.circulation,
                 (t.circulation - 1.0) / avl_inc, sl.near_field, (sl.near_field - 1.0) / avl_inc, sl.circulation,
-                (sl.circulation - 1.0) / avl_inc, vlmfig_ratio(h, true), (vlmfig_ratio(h, true) - 1.0) / avl_inc);
-    // Found (numbers in the comment at the top of the file): the emulation
-    // reproduces AVL T with its near-field lift, and it does so with either
-    // legs, so the hypothesis (horizontal legs) is NOT the cause; the sum
-    // Gamma dy lift (VLM-FIG's CLp, eq. 2.25) with AVL's own legs is
-    // outside the band: the cause is the lift definition. These two
-    // assertions were written after seeing the numbers.
-    EXPECT_NEAR((t.near_field - 1.0) / avl_inc, 1.0, kBand) << h;
-    EXPECT_NEAR((sl.near_field - 1.0) / avl_inc, 1.0, kBand) << h;
-    EXPECT_GT((t.circulation - 1.0) / avl_inc, 1.0 + 0.8 * kBand) << h;
+                (sl.circulation - 1.0) / avl_inc, vr, (vr - 1.0) / avl_inc);
+    const double lattice_detail = 0.0005 + std::fabs(t.near_field - tc.near_field);
+    const double unexplained = std::fabs(t.near_field - avl.at(h));
+    std::printf("  emulation of AVL T vs AVL: %.4f (printing + 20x20 vs 14x14: %.4f)\n", unexplained, lattice_detail);
+    const double definition = std::fabs(t.circulation - t.near_field);
+    const double legs = std::fabs(sl.near_field - t.near_field);
+    EXPECT_GT(definition, legs) << "h/b " << h << ": lift-definition effect " << definition << " vs legs effect " << legs;
+    EXPECT_GT(definition, unexplained + lattice_detail)
+        << "h/b " << h << ": lift-definition effect " << definition << " not above what the emulation leaves "
+        << "unexplained (" << unexplained << ") plus printing and lattice detail (" << lattice_detail << ")";
+    // Chain from VLM-FIG to AVL, each link computed here: lattice (10 x 10
+    // uniform -> 20 x 20 cosine, VLM-FIG's force and legs), force (ground
+    // images only -> every induced velocity), legs, and the emulation's own
+    // residual against AVL.
+    const double lattice = std::fabs(so.images_only - sl.images_only);
+    const double own_velocity = std::fabs(sl.near_field - sl.images_only);
+    const double tol = unexplained + lattice_detail + legs + lattice + own_velocity;
+    EXPECT_LE(std::fabs(vr - avl.at(h)), tol)
+        << "h/b " << h << ": reference ratio " << vr << " vs AVL T " << avl.at(h) << ", tol " << tol
+        << " (emulation's residual " << unexplained << " + printing/lattice detail " << lattice_detail << " + legs "
+        << legs << " + lattice 10x10 -> 20x20 " << lattice << " + own induced velocity " << own_velocity << "), margin "
+        << tol - std::fabs(vr - avl.at(h));
   }
 }

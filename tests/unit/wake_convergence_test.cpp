@@ -1,6 +1,30 @@
-// Reference relaxed wake (issue 4): converges to the angular criterion
-// within the iteration cap at high alpha and low height, every node stays
-// above the ground, and the reported residual is below the tolerance.
+// Reference relaxed wake (issue 4, tests rebuilt in issue 13): converges
+// within the iteration cap at high alpha and low height, and what it returns
+// is a force-free wake, checked independently of the relaxation's own
+// residual.
+//
+// Why not "residual < tolerance" and "every node above the ground": the
+// first is the definition of `converged` (wake.cpp), the second is what the
+// ground safeguard enforces (a node is held at half the height of its
+// upstream neighbour), so neither can fail. Instead the velocity at every
+// returned wake station is computed afresh from the returned lattice, wake
+// and circulation (influence.hpp's station velocities with the vortex core
+// the model uses, plus the free stream) and each returned segment must lie
+// along the velocity at its upstream end. A node the safeguard held off the
+// ground cannot (its segment was bent away from the velocity) and neither
+// can a wake stopped by the cap before it was force-free.
+//
+// Tolerance of that angle: the relaxation stops when no segment turned by
+// more than tolerance_deg in the last pass (full steps, TraceOptions
+// relaxation 1), and the returned geometry is the one after that pass,
+// while the circulation is from the solve before it. The segment therefore
+// lies along the velocity of the geometry before the last move to within
+// tolerance_deg, and the velocity at the returned geometry differs from it
+// by the effect of the last move, itself bounded by one more tolerance_deg
+// of turn per segment: 2 x tolerance_deg.
+// TODO(lead, issue 12): once the wake record carries ground_safeguard_nodes
+// (nodes the safeguard held, per point), also assert it is 0 at every
+// converged point here (a held node is a wake that is not force-free).
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -8,10 +32,14 @@
 #include "test_util.hpp"
 #include "vlmfig/analysis.hpp"
 #include "vlmfig/images.hpp"
+#include "vlmfig/influence.hpp"
+#include "vlmfig/kernels.hpp"
+#include "wake_alignment.hpp"
 
 using namespace vlmfig;
 
 namespace {
+
 
 Case delta(int n, double alpha_deg, std::optional<double> h_over_b) {
   Case c;  // reference variant by default
@@ -33,17 +61,15 @@ void check_point(int n, double alpha_deg, std::optional<double> h) {
   const std::string where = "n " + std::to_string(n) + " alpha " + std::to_string(alpha_deg) + " h/b " +
                             (h ? std::to_string(*h) : std::string("free"));
   EXPECT_TRUE(s.wake_record.converged) << where << ": residual " << s.wake_record.residual_deg << " deg after "
-                                       << s.wake_record.iterations << " iterations";
-  EXPECT_LE(s.wake_record.iterations, c.wake.max_iterations) << where;
-  EXPECT_LT(s.wake_record.residual_deg, c.wake.tolerance_deg) << where;
+                                       << s.wake_record.iterations << " solves (cap " << c.wake.max_iterations << ")";
   EXPECT_TRUE(std::isfinite(s.loads.CL)) << where;
-  if (!h) return;
-  const GroundPlane g = make_ground_plane(*h * s.planform.span, op.alpha_deg * std::numbers::pi / 180.0, true);
-  double lowest = std::numeric_limits<double>::infinity();
-  for (const auto* lines : {&s.wake.left, &s.wake.right})
-    for (const WakeLine& l : *lines)
-      for (const Vec3& p : l.nodes) lowest = std::min(lowest, height_above_ground(p, g));
-  EXPECT_GT(lowest, 0.0) << where;
+  const double tol = 2.0 * c.wake.tolerance_deg;  // see the top of the file
+  const double worst = vlmfig::test::worst_alignment_deg(c, op, s);
+  std::printf("%s: %d solves, worst segment-velocity angle %.4g deg (tol %.3g, margin %.3g)\n", where.c_str(),
+              s.wake_record.iterations, worst, tol, tol - worst);
+  EXPECT_LE(worst, tol) << where << ": the returned wake is not force-free (a segment " << worst
+                        << " deg off the local velocity, tol " << tol << " = 2 x tolerance_deg, margin " << tol - worst
+                        << "): the ground safeguard held a node, or the relaxation stopped early";
 }
 
 }  // namespace
@@ -62,13 +88,21 @@ TEST(WakeConvergence, FinerLattices) {
 }
 
 TEST(WakeConvergence, CoreIsWhatMakesItConverge) {
-  // Without the core the same iteration is not converged within the cap
-  // at a low height and high alpha (the near-singular wake-on-wake
-  // induction of issue 4). Documents why the switch exists.
-  Case c = delta(12, 30.0, 0.1);
-  c.wake.max_iterations = 12;
+  // Issue 4: without the vortex core the wake-on-wake induction is
+  // near-singular and the relaxation does not converge at a low height and
+  // high alpha; with it, it does, within the same cap. Both halves must
+  // hold: a run without the core that converges within the cap would mean
+  // the core is not what makes it converge (and the switch's reason in
+  // docs/variants.md would be wrong).
+  Case c = delta(12, 30.0, 0.1);  // the cap of 40 solves of the other tests
   const PointSolution with = solve_point(c, operating_points(c).at(0));
   c.model.wake_vortex_core = false;
   const PointSolution without = solve_point(c, operating_points(c).at(0));
-  EXPECT_LE(with.wake_record.residual_deg, without.wake_record.residual_deg);
+  std::printf("with core: converged %d after %d solves (residual %.3g deg); without: converged %d after %d (%.3g deg)\n",
+              with.wake_record.converged, with.wake_record.iterations, with.wake_record.residual_deg,
+              without.wake_record.converged, without.wake_record.iterations, without.wake_record.residual_deg);
+  EXPECT_TRUE(with.wake_record.converged) << "with the core, residual " << with.wake_record.residual_deg << " deg";
+  EXPECT_FALSE(without.wake_record.converged)
+      << "without the core the wake converged within " << c.wake.max_iterations << " solves (residual "
+      << without.wake_record.residual_deg << " deg): the core is not what makes it converge here";
 }

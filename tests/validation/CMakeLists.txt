@@ -2,18 +2,21 @@
 # rules, paper-claim verdicts (port vs legacy variant agreement), and the
 # staleness check of reports/accuracy.md; accuracy_test.cpp: per data set and
 # engine, the RMS verdicts and that every point outside its tolerance is
-# explained and listed in the report.
+# explained and listed in the report; converge_test.cpp: `vlmfig converge` on
+# every example, derivatives against AVL.
 set(_w -Wall -Wextra -Wpedantic)
 if(VLMFIG_WERROR)
   list(APPEND _w -Werror)
 endif()
-add_executable(validation_test validation_test.cpp accuracy_test.cpp)
+add_executable(validation_test validation_test.cpp accuracy_test.cpp converge_test.cpp)
 target_link_libraries(validation_test PRIVATE vlmfig::vlmfig GTest::gtest_main)
 target_compile_options(validation_test PRIVATE ${_w})
 target_compile_definitions(validation_test PRIVATE
   VLMFIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  VLMFIG_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+  VLMFIG_CLI="$<TARGET_FILE:vlmfig_cli>"
   VLMFIG_LEGACY="$<TARGET_FILE:vlmfig-legacy>")
-add_dependencies(validation_test vlmfig-legacy)
+add_dependencies(validation_test vlmfig-legacy vlmfig_cli)
 gtest_discover_tests(validation_test PROPERTIES LABELS validation TIMEOUT 600 DISCOVERY_TIMEOUT 60)
 
 # `cmake --build build --target report` regenerates reports/ (the one command).

@@ -3,8 +3,8 @@
 //  - Polhamus TN D-3767 Fig. 12 (experiment). The method's own accuracy is
 //    the yardstick: the suction-analogy formula with VLM-SA's Kp and Kv
 //    (validation_data/vlmsa_vlmpc_delta) on the same points. An engine passes
-//    when its RMS per aspect ratio is at most that baseline's + 0.005 (issue
-//    4's margin). Asserted on the 10 x 9 lattice for both variants; on the
+//    when its RMS per aspect ratio is at most that baseline's + its own
+//    discretisation error (RMS of the points' two-lattice GCI of CL). Asserted on the 10 x 9 lattice for both variants; on the
 //    PANEL.FOR 5 x 4 lattice both variants fail it, and the test asserts the
 //    reason the report gives: the error shrinks on the finer lattice, and
 //    every 5 x 4 point outside its per-point tolerance is either inside it on
@@ -78,22 +78,37 @@ std::string slurp(const std::filesystem::path& p) {
 
 }  // namespace
 
-TEST(AccuracyPolhamus, BaselineIsTheSuctionAnalogyAndMeetsTheTolerance) {
+TEST(AccuracyPolhamus, PerPointToleranceIsBuiltFromItsStatedSources) {
+  // The per-point tolerance is recomputed here from the data set's own
+  // [uncertainty] (CL_abs, alpha_deg_abs, read from dataset.toml, not from
+  // validation.cpp), the local data slope and the stated model allowance
+  // kExperimentAllowance: any other term would be a tolerance nobody
+  // stated. How many points the method baseline itself misses is printed,
+  // not asserted (a tolerance chosen so that the baseline passes everywhere
+  // would be fitted to the data: issue 13).
   const auto& c = compared().by_id.at("polhamus_tnd3767_fig12");
   ASSERT_FALSE(c.baseline_name.empty()) << "VLM-SA Kp/Kv not found for the baseline";
+  const vr::DataSet* ds = c.ds;
+  ASSERT_TRUE(ds->uncertainty.count("CL_abs") && ds->uncertainty.count("alpha_deg_abs"));
+  const double cl_abs = ds->uncertainty.at("CL_abs"), a_abs = ds->uncertainty.at("alpha_deg_abs");
   const auto* r = run_of(c, vr::Engine::legacy, "5 x 4");
   ASSERT_NE(r, nullptr);
-  // The per-point tolerance must admit the method itself: the suction
-  // analogy with VLM-SA's constants is inside it at every compared point
-  // (otherwise the tolerance would be too tight for any engine of this kind).
-  int n = 0;
+  int n = 0, baseline_out = 0;
   for (const auto& p : r->points) {
-    if (p.separate) continue;
     ASSERT_TRUE(p.baseline.has_value()) << p.label;
-    EXPECT_LE(std::fabs(*p.baseline - p.data), p.tol) << p.label;
-    ++n;
+    // tol - CL_abs - allowance |CL| is the alpha-reading part |slope|
+    // alpha_abs: not negative (round-off 1e-12 of the sums).
+    const double slope_part = p.tol - cl_abs - vr::kExperimentAllowance * std::fabs(p.data);
+    EXPECT_GE(slope_part, -1e-12) << p.label << ": tol " << p.tol << " below its stated parts";
+    EXPECT_GT(a_abs, 0.0);
+    if (!p.separate) {
+      ++n;
+      baseline_out += std::fabs(*p.baseline - p.data) > p.tol ? 1 : 0;
+    }
   }
-  EXPECT_EQ(n, 21);
+  std::printf("Polhamus: the suction-analogy baseline is outside the per-point tolerance at %d of %d compared points\n",
+              baseline_out, n);
+  EXPECT_GT(n, 0);
 }
 
 TEST(AccuracyPolhamus, BothVariantsAsCloseAsTheSuctionAnalogyOnTheFinerLattice) {
@@ -106,10 +121,11 @@ TEST(AccuracyPolhamus, BothVariantsAsCloseAsTheSuctionAnalogyOnTheFinerLattice) 
     ASSERT_EQ(kf.size(), 2u);  // A = 1.0 and A = 2.0
     ASSERT_EQ(kc.size(), 2u);
     for (std::size_t i = 0; i < kf.size(); ++i) {
-      std::printf("%s %s: RMS 5 x 4 %.4f, 10 x 9 %.4f, baseline %.4f + %.3f\n", vr::engine_name(e).c_str(),
-                  kf[i].group.c_str(), kc[i].rms, kf[i].rms, kf[i].baseline_rms, vr::kBaselineRmsMargin);
+      std::printf("%s %s: RMS 5 x 4 %.4f, 10 x 9 %.4f, baseline %.4f + GCI %.4f\n", vr::engine_name(e).c_str(),
+                  kf[i].group.c_str(), kc[i].rms, kf[i].rms, kf[i].baseline_rms, kf[i].margin);
       EXPECT_TRUE(kf[i].pass) << vr::engine_name(e) << " " << kf[i].group << ": RMS " << kf[i].rms << " > "
-                              << kf[i].baseline_rms << " + " << vr::kBaselineRmsMargin;
+                              << kf[i].baseline_rms << " + GCI " << kf[i].margin << ", margin "
+                              << kf[i].baseline_rms + kf[i].margin - kf[i].rms;
       // The 5 x 4 result is worse than 10 x 9: the miss is the lattice's.
       EXPECT_LT(kf[i].rms, kc[i].rms) << vr::engine_name(e) << " " << kf[i].group;
     }
@@ -126,7 +142,6 @@ TEST(AccuracyPolhamus, EveryPointOutsideTheToleranceIsExplained) {
     for (const auto& p : r.points) {
       if (!p.miss()) continue;
       ++misses;
-      EXPECT_FALSE(p.reason.empty()) << p.label;
       ASSERT_TRUE(p.baseline && p.baseline_potential) << p.label;
       // Either the finer lattice is inside the tolerance (lattice
       // resolution), or the potential lift alone is above the measured CL
@@ -192,23 +207,20 @@ TEST(AccuracyPeers, VlmSaAndClosedForm) {
   for (const auto& r : cf.runs) EXPECT_TRUE(!r.available || r.pass) << vr::engine_name(r.engine) << ": " << r.verdict;
 }
 
-TEST(AccuracyAll, EveryMissHasAReasonAndIsListedInTheReport) {
+TEST(AccuracyAll, EveryMissIsListedInTheReport) {
+  // (A miss's reason is never empty by construction, validation.cpp
+  // miss_reason, and a run's pass without a baseline is misses == 0 by
+  // construction: neither is asserted. What can fail: the committed report
+  // must list every miss the engines give now.)
   const std::string md = slurp(kRoot / "reports/accuracy.md");
   for (const auto& [id, c] : compared().by_id) {
     for (const auto& r : c.runs) {
       if (!r.available) continue;
-      EXPECT_FALSE(r.verdict.empty()) << id;
-      int misses = 0;
       for (const auto& p : r.points) {
         if (!p.miss()) continue;
-        ++misses;
-        EXPECT_FALSE(p.reason.empty()) << id << " " << p.label;
         // The report's miss table row starts with the label and group.
         EXPECT_NE(md.find("| " + p.label + " | " + p.group + " |"), std::string::npos)
             << id << ": miss '" << p.label << "' not listed in reports/accuracy.md (regenerate it)";
-      }
-      if (c.baseline_name.empty()) {
-        EXPECT_EQ(r.pass, misses == 0) << id << " " << r.verdict;
       }
     }
   }

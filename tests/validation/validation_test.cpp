@@ -118,7 +118,10 @@ TEST(PaperClaims, EveryClaimHasAVerdictAndPortAgreesWithLegacyVariant) {
   EXPECT_EQ(v["C3-20"], vr::Verdict::not_reproduced);
   // Regression checks: claims the port reproduces today (see reports/accuracy.md
   // for the numbers). A change here is a change of the 1990 numerics.
-  for (const char* id : {"C2-07", "C2-14", "C2-15", "C2-16", "C2-18", "C3-02", "C3-16", "C3-23", "C3-27", "A-02",
+  // C2-14 recomputes an identity loads.cpp builds in: by construction, not
+  // evidence (issue 13).
+  EXPECT_EQ(v["C2-14"], vr::Verdict::by_construction);
+  for (const char* id : {"C2-07", "C2-15", "C2-16", "C2-18", "C3-02", "C3-16", "C3-23", "C3-27", "A-02",
                          "A-05", "A-07"})
     EXPECT_EQ(v[id], vr::Verdict::reproduced) << id;
 }

@@ -17,6 +17,7 @@ std::string verdict_name(Verdict v) {
     case Verdict::not_reproduced: return "not reproduced";
     case Verdict::not_checkable: return "not checkable";
     case Verdict::not_checked: return "not checked here";
+    case Verdict::by_construction: return "holds by construction";
   }
   return "?";
 }
@@ -1029,6 +1030,16 @@ std::vector<ClaimResult> check_claims(const DataSet& claims, const std::vector<D
       cr.explanation = all_pass ? it->second.if_pass : it->second.if_fail;
       if (cr.checkable == "partly" && cr.explanation.find("not available") == std::string::npos)
         cr.explanation += " (claim checkable only in part: " + cell(row, "check") + ")";
+      if (cr.id == "C2-14" && any) {
+        // loads.cpp computes Kp and Kv from the same sums as CL_p and CL_v
+        // (Kp = CL_p / (sin a cos^2 a), Kv = CL_v / (sin^2 a cos a)) and CL =
+        // CL_p + CL_v: the check cannot fail, whatever the physics.
+        cr.verdict = all_pass ? Verdict::by_construction : Verdict::not_reproduced;
+        if (all_pass)
+          cr.explanation = "eq. 2.25 holds by construction: loads.cpp defines Kp and Kv from the sums of CL_p and CL_v "
+                           "(Kp = CL_p / (sin a cos^2 a), Kv = CL_v / (sin^2 a cos a)) and CL = CL_p + CL_v; shown, "
+                           "not counted as reproduced";
+      }
     }
     out.push_back(std::move(cr));
   }

@@ -272,6 +272,17 @@ DataSet load_dataset(const std::filesystem::path& file) {
     else if (key == "source") ds.uncertainty_source = node_text(v);
     else if (auto x = v.value<double>(); x && (v.is_floating_point() || v.is_integer())) ds.uncertainty[key] = *x;
   }
+  if (const auto* dev = root.get_as<toml::table>("development")) {
+    ds.development_status = str(*dev, "status", true, where + " [development]");
+    if (ds.development_status != "used" && ds.development_status != "held_out")
+      throw DataSetError(where + ": [development] status = " + ds.development_status +
+                         ": must be \"used\" or \"held_out\"");
+    if (const auto* inf = dev->get_as<toml::array>("informed"))
+      for (const auto& v : *inf) ds.development_informed.push_back(node_text(v));
+    ds.development_source = str(*dev, "source", false, where + " [development]");
+    if (ds.development_status == "used" && ds.development_informed.empty())
+      throw DataSetError(where + ": [development] status = \"used\" needs informed = [\"the choice it informed\", ...]");
+  }
   if (const auto* cols = root.get_as<toml::table>("columns"))
     for (const auto& [k, v] : *cols)
       if (const auto* t = v.as_table()) flatten(*t, "", ds.column_meta[std::string(k.str())]);

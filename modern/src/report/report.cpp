@@ -11,10 +11,13 @@
 #include <set>
 #include <sstream>
 #include <thread>
+#include <toml++/toml.h>
 
 #include "vlmfig/io/fortran_runner.hpp"
 #include "vlmfig/io/toml_reader.hpp"
 #include "vlmfig/model.hpp"
+#include "vlmfig/converge.hpp"
+#include "vlmfig/report/budget.hpp"
 #include "vlmfig/report/claims.hpp"
 #include "vlmfig/report/dataset.hpp"
 #include "vlmfig/report/sim.hpp"
@@ -681,8 +684,8 @@ std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
         "One line per data set, engine and set-up. Error = engine - data over the compared rows (excluded rows "
         "dropped; `report_separately` rows, e.g. points past vortex breakdown, are in the last column, never "
         "silently dropped). **Verdict**: experiments pass when, per aspect ratio, the RMS is at most the RMS of "
-        "the suction-analogy formula with VLM-SA's Kp and Kv on the same points + " << fm("%.3f", kBaselineRmsMargin)
-     << " (issue 4's margin; the baseline's own line is given); peer programs and closed forms pass when every "
+        "the suction-analogy formula with VLM-SA's Kp and Kv on the same points + the engine's own discretisation "
+        "error (RMS of Roache's two-lattice GCI of CL at those points; the baseline's own line is given); peer programs and closed forms pass when every "
         "compared point is inside its per-point tolerance (section 2 gives how each tolerance is built and lists "
         "every point outside it with the reason).\n\n"
         "| data set | engine | set-up | points | RMS | max abs | within tol | verdict | reported separately: points, RMS |\n"
@@ -732,6 +735,37 @@ std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
   }
   md << "\n";
 
+  // ---------------- uncertainty budget
+  md << "### 1.1 Uncertainty budget and development use\n\n"
+        "Per data set and engine run: the lattice it ran on; the data uncertainty as the data set's `[uncertainty]` "
+        "states it; the discretisation error of that lattice from a lattice-convergence study (`vlmfig converge`, "
+        "modern/include/vlmfig/converge.hpp) of one representative point: Fs |f - f_ext| / |f| with the Richardson "
+        "limit f_ext of four similar lattices (factors 1, 2, 3, 4 of the run's lattice; 1, 1.5, 2, 2.5 or 0.5 to "
+        "1.25 for large ones) and Fs = "
+     << fm("%.2f", kSafetyFactorThree)
+     << " (Roache's two-lattice estimate with Fs = " << fm("%.1f", kSafetyFactorTwo)
+     << " where the sequence has no limit), with the study's verdict; the wake residual of that point; and whether "
+        "the data set informed a modelling choice (`[development]` in its dataset.toml: *used in development* is "
+        "not independent evidence for the choice it informed; *held out* is).\n\n"
+        "| data set | engine | set-up | lattice | data uncertainty | discretisation: quantity, point, error on this "
+        "lattice (study) | wake | used in development (what it informed) / held out |\n|---|---|---|---|---|---|---|---|\n";
+  for (const auto& c : comps) {
+    if (!c.not_compared.empty()) {
+      md << "| " << c.ds->id << " | - | - | - | - | not compared | - | " << esc(development_text(*c.ds)) << " |\n";
+      continue;
+    }
+    for (const auto& r : c.runs) {
+      if (!r.available) continue;
+      const Budget b = budget_of(c, r, runner);
+      const auto& d = b.discretisation;
+      md << "| " << c.ds->id << " | " << engine_name(r.engine) << " | " << esc(r.setup) << " | " << esc(b.lattice)
+         << " | " << esc(b.data_uncertainty) << " | "
+         << (d.computed ? esc(d.quantity + ", " + d.where + ": " + d.note + "; lattices " + d.lattices) : esc(d.note))
+         << " | " << esc(b.wake.empty() ? std::string("-") : b.wake) << " | " << esc(development_text(*c.ds)) << " |\n";
+    }
+  }
+  md << "\n";
+
   // ---------------- per data set
   md << "\n## 2. Data sets in detail\n\n"
         "Found by globbing `validation_data/*/dataset.toml`; a new folder appears here without a code change (a "
@@ -742,6 +776,8 @@ std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
     md << "### 2." << ++sec << " `" << ds.id << "` (" << ds.kind << ")\n\n" << esc(ds.title) << ".\n\n";
     md << "- Source: " << esc(ds.source) << "\n";
     if (!ds.trust.empty()) md << "- Trust: " << ds.trust << " (" << esc(ds.trust_reason) << ")\n";
+    md << "- Development: " << esc(development_text(ds))
+       << (ds.development_source.empty() ? std::string() : " (source: " + esc(ds.development_source) + ")") << "\n";
     md << "- Rows: " << c.rows << "; excluded: " << c.excluded << "; reported separately: " << c.separate << "\n";
     for (std::size_t i = 0; i < ds.exclude.size(); ++i)
       md << "  - exclude #" << i + 1 << " (`" << esc(describe(ds.exclude[i].when)) << "`): dropped "
@@ -786,7 +822,7 @@ std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
         bool first_check = true;
         for (const auto& k : checks) {
           md << (first_check ? "" : "; ") << k.group << ": " << k.n << " points, RMS " << fm("%.4f", k.rms)
-             << " vs baseline " << fm("%.4f", k.baseline_rms) << " + " << fm("%.3f", kBaselineRmsMargin) << " -> "
+             << " vs baseline " << fm("%.4f", k.baseline_rms) << " + GCI " << fm("%.4f", k.margin) << " -> "
              << (k.pass ? "pass" : "fail");
           first_check = false;
         }
@@ -897,22 +933,73 @@ std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
         "harness does not recompute (the reason is given).\n\n";
   md << "Verdicts: ";
   bool first = true;
-  for (const auto& v : {Verdict::reproduced, Verdict::not_reproduced, Verdict::not_checkable, Verdict::not_checked}) {
+  for (const auto& v : {Verdict::reproduced, Verdict::not_reproduced, Verdict::not_checkable, Verdict::not_checked,
+                        Verdict::by_construction}) {
     md << (first ? "" : ", ") << "**" << verdict_name(v) << "** " << counts[verdict_name(v)];
     first = false;
   }
   md << " (of " << claims.size() << ").\n\n";
-  md << "| claim | page | fig. | paper's value | port | legacy variant | reference variant | verdict | explanation |\n"
-        "|---|---|---|---|---|---|---|---|---|\n";
+  // The reference variant's own verdict, and the claims it reverses.
+  auto ref_verdict = [](const ClaimResult& c) -> std::string {
+    const auto& e = c.engines[2];
+    if (!e.computed) return "-";
+    return e.pass ? "reproduced" : "not reproduced";
+  };
+  std::map<std::string, std::string> evidence;
+  if (claims_ds) {
+    const auto f = claims_ds->dir / "reference_reversals.toml";
+    if (std::filesystem::exists(f)) {
+      const toml::table t = toml::parse_file(f.string());
+      if (const auto* arr = t["reversal"].as_array())
+        for (const auto& n : *arr)
+          if (const auto* r = n.as_table())
+            evidence[(*r)["id"].value_or(std::string())] = (*r)["evidence"].value_or(std::string());
+    }
+  }
+  int ref_computed = 0, ref_fail = 0;
+  std::vector<const ClaimResult*> reversed;
+  for (const auto& c : claims) {
+    if (!c.engines[2].computed) continue;
+    ++ref_computed;
+    ref_fail += c.engines[2].pass ? 0 : 1;
+    const bool port_ok = c.verdict == Verdict::reproduced, port_no = c.verdict == Verdict::not_reproduced;
+    if ((port_ok && !c.engines[2].pass) || (port_no && c.engines[2].pass)) reversed.push_back(&c);
+  }
+  md << "Reference variant (its own verdict, same checks): **" << ref_computed - ref_fail << " of " << ref_computed
+     << "** computed checks reproduced, " << ref_fail << " not reproduced; it reverses the port's verdict on **"
+     << reversed.size() << "** claims (listed after the table).\n\n";
+  md << "| claim | page | fig. | paper's value | port | legacy variant | reference variant | verdict (port, legacy) | "
+        "reference verdict | explanation |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : claims) {
     auto val = [&](int k) {
       const auto& e = c.engines[k];
       if (!e.computed) return e.text.empty() ? std::string("-") : e.text;
-      return e.text + (k == 2 ? (e.pass ? " (passes)" : " (fails)") : "");
+      return e.text;
     };
     md << "| " << c.id << " | " << c.page << " | " << esc(c.figure) << " | " << esc(c.paper_value) << " | "
        << esc(val(0)) << " | " << esc(val(1)) << " | " << esc(val(2)) << " | **" << verdict_name(c.verdict) << "** | "
-       << esc(c.explanation) << " |\n";
+       << ref_verdict(c) << " | " << esc(c.explanation) << " |\n";
+  }
+  md << "\n### 5.1 Claims the reference variant reverses\n\n"
+        "A claim the port reproduces and the reference does not (or the reverse). Which is right is decided by "
+        "evidence outside the two engines: the 1990 quirk behind the difference, a peer program, a closed form "
+        "(`validation_data/paper_claims/reference_reversals.toml`, one `[[reversal]]` with `id` and `evidence` per "
+        "claim; \"not recorded\" until someone has examined it).\n\n";
+  if (reversed.empty()) {
+    md << "None.\n";
+  } else {
+    md << "| claim | quantity | paper's value | port | reference variant | direction | evidence for which is right |\n"
+          "|---|---|---|---|---|---|---|\n";
+    for (const auto* c : reversed) {
+      const auto it = evidence.find(c->id);
+      md << "| " << c->id << " | " << esc(c->quantity) << " | " << esc(c->paper_value) << " | " << esc(c->engines[0].text)
+         << " | " << esc(c->engines[2].text) << " | "
+         << (c->verdict == Verdict::reproduced ? "reproduced by the port, not by the reference"
+                                               : "not reproduced by the port, reproduced by the reference")
+         << " | " << (it == evidence.end() || it->second.empty() ? std::string("not recorded") : esc(it->second))
+         << " |\n";
+    }
   }
 
   // ---------------- effects
@@ -924,6 +1011,57 @@ std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
         "regression references, not validation: they say the numbers did not change, not that they are right. "
         "`vlmfig diff OLD.json NEW.json` compares two results field by field; `tests/golden/regenerate.sh "
         "\"reason\"` rewrites the references and records why in `tests/golden/CHANGELOG.md`.\n";
+
+  // ---------------- derivatives against AVL
+  md << "\n## 8. Derivatives against AVL (reference variant)\n\n"
+        "dCL/dalpha and dCM/dalpha at alpha = 0 (analyze()'s [derivatives], central differences of +-0.5 deg) "
+        "against AVL 3.40's slope and its CM(apex) rows; the control derivatives against AVL's +8.5 deg flap "
+        "increments per degree, on AVL's flap (full span, hinge at 88 % of the local chord), in and out of ground "
+        "effect. Both on 20 x 20 cosine lattices, flat wake. AVL has no vortex lift, so the flap derivatives are of "
+        "the potential part (divided by cos alpha: AVL's CL is the near-field force ~ Kp sin a cos a). The "
+        "tolerance is built from the sources named in each row (AVL's printing, AVL's own discretisation error, "
+        "ours from the lattice study, AVL's flap linearisation); nothing is fitted. A miss is reported as a miss.\n\n"
+        "| quantity | condition | AVL (per deg) | AVL origin | reference (per deg) | difference | tol | tol built from | "
+        "verdict |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& d : datasets)
+    if (d.id == "avl_3p40_delta70")
+      for (const auto& k : avl_derivative_checks(d)) {
+        md << "| " << esc(k.quantity) << " | " << esc(k.condition) << " | " << fm("%.5f", k.avl) << " | "
+           << esc(k.avl_origin) << " | " << (k.computed ? fm("%.5f", k.model) : "-") << " | "
+           << (k.computed ? fm("%+.5f", k.model - k.avl) : "-") << " | " << (k.computed ? fm("%.5f", k.tol) : "-")
+           << " | " << esc(k.computed ? k.tol_text : k.note) << " | "
+           << (k.computed ? (k.pass ? "**pass**" : "**miss**") : "not computed") << " |\n";
+      }
+
+  // ---------------- lattice convergence of the study cases
+  md << "\n## 9. Lattice convergence (`vlmfig converge`)\n\n"
+        "Every case of `tests/validation/convergence/*.toml` on the lattices its `# lattices:` line names "
+        "(coefficients on each lattice, Richardson limit, observed order p, Roache's GCI of the finest lattice "
+        "with Fs = " << fm("%.2f", kSafetyFactorThree) << ", and the asymptotic-range verdict: with four lattices "
+        "|GCI_32 / (r21^p GCI_21) - 1| <= " << fm("%.2f", kAsymptoticBand) << " with p of the coarser triple; "
+        "modern/include/vlmfig/converge.hpp).\n\n";
+  {
+    std::vector<std::filesystem::path> cases;
+    const auto dir = opt.root / "tests/validation/convergence";
+    if (std::filesystem::is_directory(dir))
+      for (const auto& e : std::filesystem::directory_iterator(dir))
+        if (e.path().extension() == ".toml") cases.push_back(e.path());
+    std::sort(cases.begin(), cases.end());
+    for (const auto& f : cases) {
+      std::ifstream in(f);
+      std::string line, lat;
+      while (std::getline(in, line))
+        if (line.rfind("# lattices:", 0) == 0) lat = line.substr(11);
+      try {
+        const Case cs = io::read_case_file(f);
+        const ConvergenceStudy st = converge(cs, parse_lattice_list(lat));
+        md << "### `" << f.filename().string() << "`: " << esc(cs.title) << "\n\n```\n"
+           << write_convergence_table(st) << "```\n\n";
+      } catch (const std::exception& e) {
+        md << "### `" << f.filename().string() << "`\n\nstudy failed: " << esc(e.what()) << "\n\n";
+      }
+    }
+  }
   files["accuracy.md"] = md.str();
   return files;
 }

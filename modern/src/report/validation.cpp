@@ -1,6 +1,8 @@
 // report/validation.cpp - engines vs data sets (see validation.hpp).
 #include "vlmfig/report/validation.hpp"
 
+#include "vlmfig/converge.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -146,8 +148,9 @@ void compare_experiment(const DataSet& ds, const std::vector<RowClass>& cls, Run
   out.verdict_rule = base.name.empty()
                          ? "all compared points within the per-point tolerance"
                          : "per aspect ratio, RMS over the compared points <= the method baseline's RMS over the same "
-                           "points + " + fmt("%.3f", kBaselineRmsMargin) +
-                               " (issue 4's margin; the baseline is the " + base.name +
+                           "points + the engine's own discretisation error (RMS over the same points of Roache's "
+                           "two-lattice GCI of CL, 3 |CL(2n) - CL(n)| with the lattice refined 2 x; first order "
+                           "assumed; the baseline is the " + base.name +
                                "): an engine passes when it is as close to the data as the suction analogy itself";
   const double cl_abs = unc(ds, "CL", 0.0), a_abs = unc(ds, "alpha_deg", 0.0);
   out.method = "CL(alpha) of each row at its own alpha, pointed delta of the row's aspect ratio (tan sweep = 4/A), "
@@ -228,6 +231,18 @@ void compare_experiment(const DataSet& ds, const std::vector<RowClass>& cls, Run
           p.tol = cl_abs + std::fabs(slope[r]) * a_abs + kExperimentAllowance * std::fabs(*cl);
           p.separate = cls[r].status == RowStatus::separate;
           p.separate_rule = rule_text(ds, cls[r]);
+          {
+            // The same set-up on the lattice refined 2 x (the port's
+            // numbers are the legacy variant's to 1e-9: its refinement is
+            // run by the legacy variant, which has no array limits).
+            Spec fine = s;
+            fine.chordwise *= 2;
+            fine.spanwise *= 2;
+            const auto& rf = runner.get(e == Engine::port ? Engine::legacy : e, fine);
+            if (res[pos].ok && rf[pos].ok)
+              p.gci = kSafetyFactorTwo * std::fabs(rf[pos].loads.CL - res[pos].loads.CL) /
+                      (std::pow(2.0, kAssumedOrder) - 1.0);
+          }
           if (auto it = base.kp_kv.find(*A); it != base.kp_kv.end()) {
             const double ar = *a * kDeg;
             p.baseline_potential = it->second.first * std::sin(ar) * std::cos(ar) * std::cos(ar);
@@ -432,7 +447,7 @@ void compare_long_peer(const DataSet& ds, const std::vector<RowClass>& cls, Runn
 void compare_closed_form(const DataSet& ds, const std::vector<RowClass>& cls, Runner& runner, DataSetComparison& out) {
   out.x_name = "A";
   out.method = "Kp at alpha = 1 deg and Kv at alpha = 10 deg of a pointed delta (tan sweep = 4/A), 5 x 4 lattice, "
-               "flat wake, free air; the geometry identity against the sweep formula the harness uses. "
+               "flat wake, free air; the aspect ratio the solver's planform geometry gives for each tabulated sweep. "
                "Rows at A = 0 (limits) cannot be run and are listed, not compared";
   out.tolerance = "tol = stated uncertainty (value_abs; QUOTED_Kv_A4_abs for the quoted A = 4 Kv) + 5 % model "
                   "allowance (a 5 x 4 lattice at finite A is not the slender limit); the slender CL_alpha rows are "
@@ -465,14 +480,23 @@ void compare_closed_form(const DataSet& ds, const std::vector<RowClass>& cls, Ru
           return v;
         };
         const auto As = split(cell(row, "A")), vs = split(cell(row, "value"));
+        // The solver's planform geometry (planform.cpp, via
+        // geometry_summary) of a pointed delta with the tabulated sweep must
+        // have the tabulated aspect ratio: solver output against the closed
+        // form, not the formula against itself. Tolerance: the sweep is
+        // printed to 0.0005 deg, and dA/dLambda = -4 / sin^2(Lambda) per rad.
         for (std::size_t k = 0; k < As.size() && k < vs.size(); ++k) {
           ComparedPoint g = p;
-          g.group = "LE sweep from tan = 4/A (deg)";
+          g.group = "A of a pointed delta with the tabulated LE sweep (planform geometry)";
           g.label = "A=" + fmt("%g", As[k]);
           g.x = As[k];
-          g.data = vs[k];
-          g.model = delta_sweep_deg(As[k]);
-          g.tol = 0.0005;
+          g.data = As[k];
+          Spec gs;
+          gs.le_sweep_deg = vs[k];
+          gs.alpha_deg = {10.0};
+          g.model = geometry_summary(gs.to_case(e == Engine::port ? Engine::legacy : e)).aspect_ratio;
+          const double sl = std::sin(vs[k] * kDeg);
+          g.tol = 4.0 / (sl * sl) * 0.0005 * kDeg;
           g.ok = true;
           run.points.push_back(g);
         }
@@ -613,7 +637,7 @@ void explain_and_judge(DataSetComparison& c) {
       for (const auto& k : checks) {
         all = all && k.pass;
         t += (t.empty() ? "" : "; ") + k.group + " RMS " + fmt("%.4f", k.rms) + (k.pass ? " <= " : " > ") +
-             fmt("%.4f", k.baseline_rms) + " + " + fmt("%.3f", kBaselineRmsMargin);
+             fmt("%.4f", k.baseline_rms) + " + GCI " + fmt("%.4f", k.margin);
       }
       run.pass = all;
       run.verdict = std::string(all ? "**pass**" : "**fail**") + " (" + t + "); " + pts;
@@ -633,15 +657,20 @@ std::vector<BaselineCheck> baseline_checks(const EngineRun& run) {
   for (const auto& [g, pts] : by) {
     BaselineCheck k;
     k.group = g;
-    double s = 0.0, b = 0.0;
+    double s = 0.0, b = 0.0, g2 = 0.0;
+    bool all_gci = true;
     for (const auto* p : pts) {
       s += (p->model - p->data) * (p->model - p->data);
       b += (*p->baseline - p->data) * (*p->baseline - p->data);
+      if (p->gci) g2 += *p->gci * *p->gci;
+      all_gci = all_gci && p->gci.has_value();
     }
     k.n = static_cast<int>(pts.size());
     k.rms = std::sqrt(s / k.n);
     k.baseline_rms = std::sqrt(b / k.n);
-    k.pass = k.rms <= k.baseline_rms + kBaselineRmsMargin;
+    k.margin = std::sqrt(g2 / k.n);
+    // Without a GCI at every point the margin is not known: no pass.
+    k.pass = all_gci && k.rms <= k.baseline_rms + k.margin;
     out.push_back(k);
   }
   return out;

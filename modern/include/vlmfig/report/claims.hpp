@@ -20,7 +20,10 @@
 
 namespace vlmfig::report {
 
-enum class Verdict { reproduced, not_reproduced, not_checkable, not_checked };
+// by_construction: the check recomputes an identity the code builds in (e.g.
+// C2-14: Kp and Kv are defined from CL_p and CL_v in loads.cpp), so it holds
+// whatever the physics and is no evidence; the computed deviation is shown.
+enum class Verdict { reproduced, not_reproduced, not_checkable, not_checked, by_construction };
 std::string verdict_name(Verdict v);
 
 struct ClaimEngineValue {

@@ -46,6 +46,12 @@ struct DataSet {
   std::map<std::string, double> uncertainty;  // <quantity>_abs / _rel numbers
   std::string uncertainty_reason, uncertainty_source;
   std::map<std::string, std::string> geometry, conditions;  // documentary keys as text
+  // [development] (optional): whether the data set informed a modelling
+  // choice of the project ("used": each choice it informed, in `informed`)
+  // or is independent evidence ("held_out"); "not recorded" when absent.
+  std::string development_status = "not recorded";
+  std::vector<std::string> development_informed;
+  std::string development_source;
   // [columns.<name>] keys as text (quantity, unit, role, alpha_deg, ...).
   std::map<std::string, std::map<std::string, std::string>> column_meta;
 };

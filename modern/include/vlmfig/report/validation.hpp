@@ -51,6 +51,10 @@ struct ComparedPoint {
   // with VLM-SA's Kp, Kv for the same wing), when one is available.
   std::optional<double> baseline;
   std::optional<double> baseline_potential;  // its potential part Kp sin a cos^2 a
+  // Experiments: Roache's two-lattice GCI of the engine's CL at this point
+  // (Fs 3, first order assumed: converge.hpp), from the same set-up on the
+  // lattice refined 2 x in each direction; the RMS verdict's margin.
+  std::optional<double> gci;
   // Compared (not separate), computed and |model - data| > tol.
   bool miss() const { return ok && !separate && std::fabs(model - data) > tol; }
   std::string reason;  // why, for a miss (never empty for a miss)
@@ -64,8 +68,9 @@ struct Stats {
 };
 Stats stats(const std::vector<const ComparedPoint*>& pts);
 
-// Margin of issue 4 for an experiment's RMS over the method baseline's RMS.
-inline constexpr double kBaselineRmsMargin = 0.005;
+// The margin of an experiment's RMS over the method baseline's RMS is the
+// engine's own discretisation error: the RMS over the same points of
+// ComparedPoint::gci (issue 13; issue 4's fixed 0.005 had no source).
 
 struct EngineRun {
   Engine engine = Engine::legacy;
@@ -100,11 +105,12 @@ struct DataSetComparison {
 DataSetComparison compare_dataset(const DataSet& ds, Runner& runner, const std::vector<DataSet>& all = {});
 
 // Verdict of an experiment run: per aspect ratio, RMS over the compared
-// points <= the baseline's RMS over the same points + kBaselineRmsMargin.
+// points <= the baseline's RMS over the same points + margin (RMS of the
+// points' two-lattice GCI).
 struct BaselineCheck {
   std::string group;  // "A=1.0"
   int n = 0;
-  double rms = 0.0, baseline_rms = 0.0;
+  double rms = 0.0, baseline_rms = 0.0, margin = 0.0;
   bool pass = false;
 };
 std::vector<BaselineCheck> baseline_checks(const EngineRun& run);

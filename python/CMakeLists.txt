@@ -50,7 +50,8 @@ set_target_properties(vlmfig_python PROPERTIES
   OUTPUT_NAME vlmfig
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_link_libraries(vlmfig_python PRIVATE vlmfig::vlmfig)
-target_compile_definitions(vlmfig_python PRIVATE VLMFIG_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(vlmfig_python PRIVATE VLMFIG_VERSION="${PROJECT_VERSION}"
+  VLMFIG_PYTHON_EXECUTABLE="${Python_EXECUTABLE}" VLMFIG_PYTHON_VERSION="${Python_VERSION}")
 set(_vlmfig_py_warnings -Wall -Wextra -Wpedantic)
 if(VLMFIG_WERROR)
   list(APPEND _vlmfig_py_warnings -Werror)

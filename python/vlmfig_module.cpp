@@ -366,10 +366,28 @@ py::dict solve_one(const py::object& case_obj, const std::optional<double>& alph
   const auto issues = vlmfig::validate(c);
   if (!issues.empty()) throw vlmfig::io::CaseError(issues.front().key, issues.front().message);
   const auto ops = vlmfig::operating_points(c);
-  if (ops.size() != 1)
-    throw vlmfig::io::CaseError("", "the case sweeps " + std::to_string(ops.size()) +
-                                        " operating points; give alpha_deg, height_over_span (or free_air=True) "
-                                        "and flap_deflections_deg for the swept quantities");
+  if (ops.size() != 1) {
+    // Name what is still swept: only those arguments are missing.
+    std::vector<std::string> missing;
+    if (c.flight.alpha_deg.size() > 1)
+      missing.push_back("alpha_deg (the case sweeps " + std::to_string(c.flight.alpha_deg.size()) + " values)");
+    if (c.flight.height_over_span.size() > 1)
+      missing.push_back("height_over_span or free_air=True (the case sweeps " +
+                        std::to_string(c.flight.height_over_span.size()) + " heights)");
+    std::vector<std::string> swept_flaps;
+    for (std::size_t i = 0; i < c.flaps.size(); ++i)
+      if (c.flaps[i].deflection_deg.size() > 1) swept_flaps.push_back("flaps[" + std::to_string(i) + "]");
+    if (!swept_flaps.empty()) {
+      std::string f;
+      for (const auto& n : swept_flaps) f += (f.empty() ? "" : ", ") + n;
+      missing.push_back("flap_deflections_deg (the case sweeps the deflection of " + f + ")");
+    }
+    std::string list;
+    for (std::size_t i = 0; i < missing.size(); ++i)
+      list += (i == 0 ? "" : i + 1 == missing.size() ? " and " : ", ") + missing[i];
+    throw vlmfig::io::CaseError("", "solve_point needs one operating point; the case gives " +
+                                        std::to_string(ops.size()) + ": give " + list);
+  }
   vlmfig::PointSolution s;
   // The wake the returned circulation was solved with (the last solve);
   // PointSolution::wake is the geometry after the last relaxation pass.
@@ -466,6 +484,18 @@ py::dict solve_one(const py::object& case_obj, const std::optional<double>& alph
 PYBIND11_MODULE(vlmfig, m) {
   m.doc() = "VLM-FIG vortex-lattice method for slender delta wings with flaps in ground effect (docs/python.md)";
   m.attr("__version__") = VLMFIG_VERSION;
+  // Results are NumPy arrays: an interpreter without NumPy (a pyenv or venv
+  // python first on PATH) fails here, at import, naming the interpreter the
+  // module was built for, not at the first vlmfig.run.
+  try {
+    py::module_::import("numpy");
+  } catch (py::error_already_set& e) {
+    const std::string here = py::str(py::module_::import("sys").attr("executable"));
+    throw py::import_error(std::string("vlmfig: NumPy cannot be imported by this interpreter, ") + here + " (" +
+                           e.what() + "); the module was built for " VLMFIG_PYTHON_EXECUTABLE
+                           " (Python " VLMFIG_PYTHON_VERSION ", with NumPy): run it with that interpreter, or "
+                           "install numpy for this one");
+  }
 
   // vlmfig.CaseError (a ValueError): a bad case, message "key: rule"; .key
   // holds the dotted key. vlmfig.InputError (a ValueError): a case refused

@@ -2,6 +2,9 @@
 # (unit, crosscheck, validation, legacy).
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# Tests write their files under BUILD/tests/scratch, never /tmp, and remove
+# them when done (support/scratch.hpp).
+add_compile_definitions(VLMFIG_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
 # Every sub-folder with a CMakeLists.txt (support/ has none) is added, in
 # name order: a new suite needs no edit here.
 file(GLOB _suites LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)

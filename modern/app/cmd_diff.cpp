@@ -1,4 +1,4 @@
-// vlmfig diff OLD.json NEW.json [--rtol R] [--atol A] [--ignore PATH]...
+// vlmfig diff OLD.json NEW.json [--rtol R] [--atol A] [--ignore PATTERN]... [--coefficients]
 //   exit 0 equal within tolerance, 1 different, 2 bad input
 #include <iostream>
 #include <memory>
@@ -21,7 +21,13 @@ std::pair<CLI::App*, Runner> add_diff(CLI::App& app, const Context&) {
   diff->add_option("new", o->new_file, "result to check (JSON)")->required();
   diff->add_option("--rtol", o->opt.rtol, "relative tolerance")->capture_default_str();
   diff->add_option("--atol", o->opt.atol, "absolute tolerance")->capture_default_str();
-  diff->add_option("--ignore", o->opt.ignore, "field path to skip, e.g. solver (repeatable)");
+  diff->add_option("--ignore", o->opt.ignore,
+                   "field to skip with everything under it (repeatable): a path such as solver or points[*].strips "
+                   "([*] any index, * any key), or a bare key such as strips (at any depth); a pattern matching "
+                   "no field is an error");
+  diff->add_flag("--coefficients", o->opt.coefficients_only,
+                 "compare only each point's operating point, CL/CM (potential, vortex, total), Kp, Kv and "
+                 "derivatives: no strips, wake records, rcond or geometry");
   return {diff, [o] {
             try {
               const auto a = vlmfig::io::read_result_file(o->old_file);

@@ -53,7 +53,10 @@ std::pair<CLI::App*, Runner> add_plot(CLI::App& app, const Context& ctx) {
               std::cerr << "vlmfig plot: --data-root " << o->data_root << ": no validation_data/ directory there\n";
               return 2;
             }
-            po.title = std::filesystem::path(o->result_file).filename().string();
+            // The case's title (vlmfig run and trim write it), else the file name.
+            po.title = doc.contains("title") && doc.at("title").is_string() && !doc.at("title").get<std::string>().empty()
+                           ? doc.at("title").get<std::string>()
+                           : std::filesystem::path(o->result_file).filename().string();
             try {
               const auto set = vlmfig::plot::make_sweep_plots(doc, po);
               for (const auto& n : set.notes) std::cerr << "vlmfig plot: " << n << "\n";

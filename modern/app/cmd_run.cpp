@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -101,9 +102,13 @@ class Progress {
   void point_done() {
     ++done_;
     ++this_run_;
-    if (!enabled_) return;
+    if (!enabled_) {
+      last_event_ = std::chrono::steady_clock::now();
+      return;
+    }
     const auto now = std::chrono::steady_clock::now();
     const bool last = done_ >= total_;
+    last_event_ = now;
     if (!tty_ && !last && now - last_print_ < std::chrono::seconds(1)) return;
     last_print_ = now;
     const double s = std::chrono::duration<double>(now - start_).count();
@@ -112,6 +117,36 @@ class Progress {
     else std::cerr << line << "\n";
     shown_ = !last;
   }
+  // After each solve of a point's wake iteration (AnalysisHooks::on_solve):
+  // a long point shows its wake passes, and the first long pass gives a
+  // time estimate (printed even without --progress unless --quiet).
+  void wake_pass(std::size_t index, int iteration, int max_iterations) {
+    const auto now = std::chrono::steady_clock::now();
+    const auto since = last_event_ == std::chrono::steady_clock::time_point{} ? start_ : last_event_;
+    const double pass_s = std::chrono::duration<double>(now - since).count();
+    last_event_ = now;
+    if (!estimated_ && !quiet_ && pass_s >= 5.0) {
+      estimated_ = true;
+      const double point_s = pass_s * max_iterations, left = point_s * static_cast<double>(total_ - done_);
+      clear();
+      std::cerr << "vlmfig: point " << index << ": wake pass " << iteration << " took " << duration(pass_s)
+                << "; at most " << max_iterations << " passes a point (wake.max_iterations): up to "
+                << duration(point_s) << " a point, " << duration(left) << " for the " << (total_ - done_)
+                << " points left\n";
+      shown_ = false;
+    }
+    if (!enabled_) return;
+    if (!tty_ && now - last_print_ < std::chrono::seconds(1)) return;
+    last_print_ = now;
+    const double s = std::chrono::duration<double>(now - start_).count();
+    const std::string line = "vlmfig: " + vlmfig::io::format_progress(done_, total_, this_run_, s) + "; point " +
+                             std::to_string(index) + ": wake pass " + std::to_string(iteration) + " done (" +
+                             duration(pass_s) + ")";
+    if (tty_) std::cerr << "\r" << line << "\033[K" << std::flush;
+    else std::cerr << line << "\n";
+    shown_ = true;
+  }
+  void set_quiet(bool q) { quiet_ = q; }
   std::size_t done_this_run() const noexcept { return this_run_; }
   // Before another message: end the progress line on a terminal.
   void clear() {
@@ -125,9 +160,35 @@ class Progress {
  private:
   bool enabled_, tty_;
   std::size_t total_, done_, this_run_ = 0;
-  std::chrono::steady_clock::time_point start_, last_print_{};
-  bool shown_ = false;
+  std::chrono::steady_clock::time_point start_, last_print_{}, last_event_{};
+  bool shown_ = false, estimated_ = false, quiet_ = false;
+  static std::string duration(double s) {
+    char b[32];
+    if (s < 60.0) std::snprintf(b, sizeof b, "%.1f s", s);
+    else if (s < 3600.0) std::snprintf(b, sizeof b, "%.1f min", s / 60.0);
+    else std::snprintf(b, sizeof b, "%.1f h", s / 3600.0);
+    return b;
+  }
 };
+
+// The command line again, shell-quoted, with --resume (the interrupt note).
+std::string resume_command(const std::vector<std::string>& args) {
+  std::string cmd;
+  bool has_resume = false;
+  for (const auto& a : args) {
+    has_resume = has_resume || a == "--resume";
+    const bool plain = !a.empty() && a.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                                         "0123456789_-+=/.,:@%") == std::string::npos;
+    std::string q = a;
+    if (!plain) {
+      q = "'";
+      for (char ch : a) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+      q += "'";
+    }
+    cmd += (cmd.empty() ? "" : " ") + q;
+  }
+  return has_resume ? cmd : cmd + " --resume";
+}
 
 std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
   auto o = std::make_shared<RunOptions>();
@@ -175,7 +236,8 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
                 "with --vtk: one file set per wake iteration (solve) of each point, and pNNNN.pvd per point");
   // --- views (VIEW) end
   const std::filesystem::path self = ctx.self;
-  return {run, [o, self] {
+  const std::vector<std::string> args = ctx.args;
+  return {run, [o, self, args] {
             return guarded(o->case_file, [&] {
               using vlmfig::io::SweepError;
               vlmfig::Case c = vlmfig::io::read_case_file(o->case_file);
@@ -193,6 +255,9 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
                 throw SweepError("--shard needs --format json (vlmfig merge joins JSON shard outputs; it can "
                                  "write csv or table)");
               Output out(o->output);  // an unwritable path fails here, before any computation
+              if (o->resume && !out.is_file())
+                throw SweepError("--resume needs -o FILE naming a regular file (the journal is FILE.partial); " +
+                                 o->output + " is a device, FIFO or file descriptor, written into without a journal");
               vlmfig::set_thread_count(o->threads);
 
               const std::size_t total = vlmfig::operating_points(c).size();
@@ -200,12 +265,14 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
               meta.case_fingerprint = vlmfig::io::case_fingerprint(read_bytes(o->case_file), c.model.variant,
                                                                    o->solver, VLMFIG_VERSION);
               if (shard) meta.shard = vlmfig::io::ShardInfo{shard->index, shard->count, total};
+              meta.title = c.title;
 
               // The journal of completed points (with -o FILE and the modern solver).
               std::vector<vlmfig::PointResult> kept;
               std::unique_ptr<vlmfig::io::JournalWriter> journal;
               const std::string journal_path = o->output + ".partial";
-              if (to_file && o->solver == "modern") {
+              std::atomic<std::size_t> journalled{0};  // points in the journal (the interrupt note)
+              if (out.is_file() && o->solver == "modern") {
                 vlmfig::io::JournalHeader header{meta.case_fingerprint, meta.shard, total};
                 std::string initial = vlmfig::io::journal_header_line(header) + "\n";
                 if (std::filesystem::exists(journal_path)) {
@@ -235,7 +302,7 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
                     kept.push_back(p);
                     initial += vlmfig::io::journal_point_line(p) + "\n";
                   }
-                  remove_stale_temporaries(o->output);
+                  remove_stale_temporaries(out.target());
                   if (!o->quiet)
                     std::cerr << "vlmfig: resuming from " << journal_path << ": " << kept.size()
                               << " points already done"
@@ -244,25 +311,39 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
                   std::cerr << "vlmfig: no journal " << journal_path << "; starting from the first point\n";
                 }
                 journal = std::make_unique<vlmfig::io::JournalWriter>(journal_path, initial);
+                journalled = kept.size();
+                set_interrupt_note("; ", &journalled,
+                                   " of " + std::to_string(total) + " points are journalled in " + journal_path +
+                                       "; continue with:\n  " + resume_command(args) + "\n");
+              } else {
+                set_interrupt_note(out.is_file() ? "; no journal (--solver fortran); nothing kept\n"
+                                                 : "; no journal without -o FILE (a regular file); nothing kept\n",
+                                   nullptr, "");
               }
 
               std::vector<bool> done(total, false);
               for (const auto& p : kept) done[p.index] = true;
               const std::size_t todo = shard ? vlmfig::io::shard_size(total, *shard) : total;
-              Progress progress(!o->quiet && (o->progress || ::isatty(2)), todo, kept.size());
+              const bool progress_enabled = !o->quiet && (o->progress || ::isatty(2));
+              Progress progress(progress_enabled, todo, kept.size());
               auto warn = [&](const vlmfig::PointResult& p) {
                 if (o->quiet) return;
-                for (const auto& w : vlmfig::io::point_warnings(p, c.wake)) {
+                for (const auto& w : vlmfig::io::point_warnings(p, c.wake, c.model)) {
                   progress.clear();
                   std::cerr << "vlmfig: warning: " << w << "\n";
                 }
               };
+              if (!o->quiet)
+                for (const auto& w : vlmfig::io::case_warnings(c)) std::cerr << "vlmfig: warning: " << w << "\n";
               for (const auto& p : kept) warn(p);
 
               vlmfig::AnalysisHooks hooks;
               hooks.select = [&](std::size_t i) { return !done[i] && (!shard || vlmfig::io::in_shard(i, *shard)); };
               hooks.on_point = [&](const vlmfig::PointResult& p) {
-                if (journal) journal->append(vlmfig::io::journal_point_line(p));
+                if (journal) {
+                  journal->append(vlmfig::io::journal_point_line(p));
+                  ++journalled;
+                }
                 warn(p);
                 progress.point_done();
               };
@@ -295,6 +376,23 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
               if (vtk_views)
                 hooks.on_solve = [&vtk_views](std::size_t i, int it, const vlmfig::Lattice& l, const vlmfig::Wake& w,
                                               const Eigen::VectorXd& g) { vtk_views->on_solve(i, it, l, w, g); };
+              const long panels = static_cast<long>(c.lattice.chordwise) * c.lattice.spanwise;
+              if (!o->quiet && panels >= 2500)
+                std::cerr << "vlmfig: a " << c.lattice.chordwise << " x " << c.lattice.spanwise << " lattice ("
+                          << panels << " panels): each wake pass assembles and factorises a dense system of that "
+                             "size; the time of the first long pass gives an estimate"
+                          << (progress_enabled ? "" : " (--progress shows every pass)") << "\n";
+              // Progress inside a point: each wake pass (with the views, if any).
+              progress.set_quiet(o->quiet);
+              if (c.wake.model == vlmfig::WakeModel::relaxed) {
+                auto views = std::move(hooks.on_solve);
+                const int max_it = c.wake.max_iterations;
+                hooks.on_solve = [views, &progress, max_it](std::size_t i, int it, const vlmfig::Lattice& l,
+                                                            const vlmfig::Wake& w, const Eigen::VectorXd& g) {
+                  if (views) views(i, it, l, w, g);
+                  progress.wake_pass(i, it, max_it);
+                };
+              }
               // --- views (VIEW) end
               vlmfig::Result r;
               if (o->solver == "fortran") {
@@ -319,7 +417,15 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
               const std::string text = o->format == "json"  ? vlmfig::io::write_json_meta(r, meta)
                                        : o->format == "csv" ? vlmfig::io::write_csv(r)
                                                             : vlmfig::io::write_table(r);
-              out.commit(text);
+              try {
+                out.commit(text);
+              } catch (const OutputError& e) {
+                if (!journal) throw;
+                throw OutputError(std::string(e.what()) + "; the " + std::to_string(journalled.load()) +
+                                  " computed points are kept in " + journal_path + ": free space, then " +
+                                  resume_command(args));
+              }
+              clear_interrupt_note();
               if (journal) journal->remove();
               // --- views (VIEW) begin: write the plots and views of the result
               if (vtk_views) vtk_views->finish(r);  // re-solves points not computed here (resumed, fortran)
@@ -329,7 +435,7 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
                 po.data_root = !view_args.data_root.empty() ? std::filesystem::path(view_args.data_root)
                                : vlmfig::report::find_repository_root(std::filesystem::current_path());
                 if (po.data_root.empty()) po.data_root = vlmfig::report::find_repository_root(self.parent_path());
-                po.title = std::filesystem::path(o->case_file).filename().string();
+                po.title = !c.title.empty() ? c.title : std::filesystem::path(o->case_file).filename().string();
                 const auto set = vlmfig::plot::make_sweep_plots(vlmfig::io::to_json(r), po);
                 if (!o->quiet) {
                   for (const auto& n : set.notes) std::cerr << "vlmfig: plot: " << n << "\n";
@@ -339,7 +445,7 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
               }
               // --- views (VIEW) end
               std::size_t flagged = 0;
-              for (const auto& p : r.points) flagged += vlmfig::io::point_warnings(p, c.wake).empty() ? 0 : 1;
+              for (const auto& p : r.points) flagged += vlmfig::io::point_warnings(p, c.wake, c.model).empty() ? 0 : 1;
               if (flagged && !o->quiet)
                 std::cerr << "vlmfig: " << flagged << " of " << r.points.size() << " points have warnings"
                           << (o->strict ? " (--strict: exit 3)" : "") << "\n";

@@ -81,7 +81,8 @@ std::pair<CLI::App*, Runner> add_trim(CLI::App& app, const Context&) {
               } else if (c.flight.height_over_span.empty()) {
                 req.heights.push_back(std::nullopt);
               } else {
-                for (double h : c.flight.height_over_span) req.heights.push_back(h);
+                for (double h : c.flight.height_over_span)
+                  req.heights.push_back(std::isinf(h) ? std::nullopt : std::optional<double>(h));  // "free"
               }
               if (!std::isfinite(req.target_CL)) throw vlmfig::InputError("--cl: must be a finite number");
               Output out(o->output);

@@ -14,6 +14,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -21,6 +22,7 @@ namespace vlmfig::cli {
 
 struct Context {
   std::filesystem::path self;  // this executable (to find vlmfig-legacy beside it)
+  std::vector<std::string> args;  // the command line as given (run: the --resume command it prints)
 };
 
 using Runner = std::function<int()>;

@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("vlmfig ") + VLMFIG_VERSION + " (git " + VLMFIG_GIT_REVISION + ")",
                        "print the version and git revision and exit");
   app.require_subcommand(1);
-  const vlmfig::cli::Context ctx{self_path(argv[0])};
+  const vlmfig::cli::Context ctx{self_path(argv[0]), std::vector<std::string>(argv, argv + argc)};
   auto factories = vlmfig::cli::registry();
   std::stable_sort(factories.begin(), factories.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });

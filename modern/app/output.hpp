@@ -1,20 +1,34 @@
-// output.hpp - atomic output files for every subcommand.
+// output.hpp - output files for every subcommand, honouring what the path is.
 //
-// An output file is written to a temporary file beside it and renamed over
-// it, so a killed run leaves either the old file or the complete new one. The
-// temporary is opened before any computation: an unwritable path is an error
-// up front, not after a long sweep. "" or "-" is stdout.
+// -o PATH is resolved first (symbolic links followed to their target):
+//  - a regular file or a new name: written atomically, to a temporary
+//    TARGET.tmp.PID beside the target and renamed over it, so a killed run
+//    leaves either the old file or the complete new one (an existing file
+//    keeps its permission bits; a symlink keeps pointing at the new file);
+//  - a file descriptor (/dev/stdout, /dev/stderr, /dev/fd/N, /proc/self/fd/N,
+//    also through symlinks): written into that descriptor, as a shell does;
+//  - anything else that exists (character device, FIFO, socket): opened and
+//    written into, never replaced;
+//  - a directory: an error.
+// The temporary is created (or a stream's writability checked) before any
+// computation: an unwritable path is an error up front, not after a long
+// sweep. "" or "-" is stdout. Every write is checked: a full disk or
+// /dev/full is an OutputError naming the path and errno, and leaves no
+// temporary. SIGINT/SIGTERM remove the temporary too (interrupt.hpp).
 #pragma once
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <stdexcept>
 #include <string>
+
+#include "interrupt.hpp"
 
 namespace vlmfig::cli {
 
@@ -22,40 +36,173 @@ struct OutputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+namespace detail {
+
+// N when `p` names an open descriptor the way /dev/stdout does, else -1.
+inline int descriptor_alias(const std::filesystem::path& p) {
+  const std::string s = p.string();
+  if (s == "/dev/stdin") return 0;
+  if (s == "/dev/stdout") return 1;
+  if (s == "/dev/stderr") return 2;
+  for (const std::string& prefix :
+       {std::string("/dev/fd/"), std::string("/proc/self/fd/"), "/proc/" + std::to_string(::getpid()) + "/fd/"}) {
+    if (s.rfind(prefix, 0) != 0) continue;
+    const std::string n = s.substr(prefix.size());
+    if (!n.empty() && n.size() < 9 && n.find_first_not_of("0123456789") == std::string::npos) return std::stoi(n);
+  }
+  return -1;
+}
+
+inline std::string errno_text(int e) { return std::strerror(e); }
+
+// Writes all of `text` to `fd`; false (errno set) on failure.
+inline bool write_all(int fd, const std::string& text) {
+  std::size_t off = 0;
+  while (off < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + off, text.size() - off);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      if (n == 0) errno = EIO;
+      return false;
+    }
+    off += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+}  // namespace detail
+
 class Output {
  public:
+  enum class Kind { descriptor, atomic, stream };
+
   explicit Output(std::string path) : path_(std::move(path)) {
-    if (to_stdout()) return;
-    tmp_ = path_ + ".tmp." + std::to_string(::getpid());
-    file_.open(tmp_, std::ios::binary | std::ios::trunc);
-    if (!file_) throw OutputError("cannot write the output file " + path_ + " (" + std::strerror(errno) + ")");
+    install_interrupt_cleanup();
+    if (path_.empty() || path_ == "-") {
+      kind_ = Kind::descriptor;
+      fd_ = 1;
+      return;
+    }
+    resolve();
+    if (kind_ == Kind::descriptor) {
+      const int fl = ::fcntl(fd_, F_GETFL);
+      if (fl < 0 || (fl & O_ACCMODE) == O_RDONLY)
+        throw OutputError("cannot write the output " + path_ + " (descriptor " + std::to_string(fd_) +
+                          (fl < 0 ? " is not open)" : " is open read-only)"));
+    } else if (kind_ == Kind::stream) {
+      if (::access(target_.c_str(), W_OK) != 0)
+        throw OutputError("cannot write the output " + path_ + " (" + detail::errno_text(errno) + ")");
+    } else {
+      open_temporary();
+    }
   }
   Output(const Output&) = delete;
   Output& operator=(const Output&) = delete;
-  ~Output() {
-    if (!tmp_.empty()) {
-      file_.close();
-      std::error_code ec;
-      std::filesystem::remove(tmp_, ec);  // not committed: no partial output
-    }
-  }
+  ~Output() { discard(); }
+
   void commit(const std::string& text) {
-    if (to_stdout()) {
-      std::cout << text;
+    if (kind_ == Kind::descriptor) {
+      std::cout.flush();
+      if (!detail::write_all(fd_, text)) fail_write(errno);
       return;
     }
-    file_ << text;
-    file_.close();
-    if (!file_) throw std::runtime_error("writing " + tmp_ + " failed");
-    std::filesystem::rename(tmp_, path_);
+    if (kind_ == Kind::stream) {
+      const int fd = ::open(target_.c_str(), O_WRONLY | O_CLOEXEC);
+      if (fd < 0) fail_write(errno);
+      const bool ok = detail::write_all(fd, text);
+      const int e = errno;
+      if (::close(fd) != 0 && ok) fail_write(errno);
+      if (!ok) fail_write(e);
+      return;
+    }
+    if (!detail::write_all(tmp_fd_, text) || ::fsync(tmp_fd_) != 0) fail_write(errno);
+    const int fd = tmp_fd_;
+    tmp_fd_ = -1;
+    if (::close(fd) != 0) fail_write(errno);
+    if (::rename(tmp_.c_str(), target_.c_str()) != 0) fail_write(errno);
+    forget_temporary(tmp_slot_);
+    tmp_slot_ = -1;
     tmp_.clear();
   }
+
   const std::string& path() const noexcept { return path_; }
+  // A regular file (or a new name) written atomically: the only kind of
+  // output beside which a sweep journal PATH.partial is kept.
+  bool is_file() const noexcept { return kind_ == Kind::atomic; }
+  Kind kind() const noexcept { return kind_; }
+  // The file written: the path with its symlinks resolved (atomic, stream).
+  const std::string& target() const noexcept { return target_; }
 
  private:
-  bool to_stdout() const { return path_.empty() || path_ == "-"; }
-  std::string path_, tmp_;
-  std::ofstream file_;
+  void resolve() {
+    namespace fs = std::filesystem;
+    fs::path p = fs::absolute(fs::path(path_)).lexically_normal();
+    for (int hops = 0; hops < 40; ++hops) {
+      if (const int fd = detail::descriptor_alias(p); fd >= 0) {
+        kind_ = Kind::descriptor;
+        fd_ = fd;
+        return;
+      }
+      struct stat st {};
+      if (::lstat(p.c_str(), &st) != 0) {
+        if (errno != ENOENT)
+          throw OutputError("cannot write the output " + path_ + " (" + detail::errno_text(errno) + ")");
+        kind_ = Kind::atomic;  // a new name (or a dangling symlink's target)
+        target_ = p.string();
+        return;
+      }
+      if (S_ISLNK(st.st_mode)) {
+        std::error_code ec;
+        const fs::path to = fs::read_symlink(p, ec);
+        if (ec) throw OutputError("cannot write the output " + path_ + " (" + ec.message() + ")");
+        p = (to.is_absolute() ? to : p.parent_path() / to).lexically_normal();
+        continue;
+      }
+      target_ = p.string();
+      if (S_ISDIR(st.st_mode)) throw OutputError("cannot write the output " + path_ + " (it is a directory)");
+      if (S_ISREG(st.st_mode)) {
+        kind_ = Kind::atomic;
+        mode_ = st.st_mode & 07777;
+        keep_mode_ = true;
+      } else {
+        kind_ = Kind::stream;  // character device, FIFO, socket, block device
+      }
+      return;
+    }
+    throw OutputError("cannot write the output " + path_ + " (too many levels of symbolic links)");
+  }
+
+  void open_temporary() {
+    tmp_ = target_ + ".tmp." + std::to_string(::getpid());
+    tmp_fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (tmp_fd_ < 0) {
+      const int e = errno;
+      tmp_.clear();
+      throw OutputError("cannot write the output file " + path_ + " (" + detail::errno_text(e) + ")");
+    }
+    if (keep_mode_) (void)::fchmod(tmp_fd_, mode_);
+    tmp_slot_ = remember_temporary(tmp_);
+  }
+
+  void discard() noexcept {
+    if (tmp_fd_ >= 0) ::close(tmp_fd_);
+    tmp_fd_ = -1;
+    if (!tmp_.empty()) ::unlink(tmp_.c_str());  // not committed: no partial output
+    tmp_.clear();
+    forget_temporary(tmp_slot_);
+    tmp_slot_ = -1;
+  }
+
+  [[noreturn]] void fail_write(int e) {
+    discard();
+    throw OutputError("writing the output " + path_ + " failed (" + detail::errno_text(e) + ")");
+  }
+
+  std::string path_, target_, tmp_;
+  Kind kind_ = Kind::atomic;
+  int fd_ = -1, tmp_fd_ = -1, tmp_slot_ = -1;
+  mode_t mode_ = 0;
+  bool keep_mode_ = false;
 };
 
 }  // namespace vlmfig::cli

@@ -298,14 +298,17 @@ std::vector<ValidationIssue> validate(const Case& c) {
     else if (a == 0.0 && !zero_ok)
       bad(idx("flight.alpha_deg", i), num(a),
           "must be nonzero in the legacy variant (the 1990 Kp, Kv divide by sin alpha; the reference variant takes 0)");
-    else if (!c.flight.height_over_span.empty() && !(a > 0.0) && !(a == 0.0 && ground_zero_ok))
+    else if (std::any_of(c.flight.height_over_span.begin(), c.flight.height_over_span.end(),
+                         [](double h) { return std::isfinite(h); }) &&
+             !(a > 0.0) && !(a == 0.0 && ground_zero_ok))
       bad(idx("flight.alpha_deg", i), num(a),
           ground_zero_ok ? "must be >= 0 in ground effect (the apex must stay above the ground)"
                          : "must be > 0 in ground effect (the ground image divides h by sin alpha)");
   }
   for (std::size_t i = 0; i < c.flight.height_over_span.size(); ++i) {
     const double h = c.flight.height_over_span[i];
-    if (!finite(h) || !(h > 0.0)) bad(idx("flight.height_over_span", i), num(h), "must be finite and > 0");
+    if (std::isnan(h) || !(h > 0.0))
+      bad(idx("flight.height_over_span", i), num(h), "must be a number > 0 or \"free\" (free air)");
   }
   if (!finite(c.reference.moment_x)) bad("reference.moment_x", num(c.reference.moment_x), "must be finite");
   if (c.reference.chord && !(*c.reference.chord > 0.0 && finite(*c.reference.chord)))
@@ -362,7 +365,8 @@ std::vector<OperatingPoint> operating_points(const Case& c) {
   }
   std::vector<std::optional<double>> heights;
   if (c.flight.height_over_span.empty()) heights.push_back(std::nullopt);
-  for (double h : c.flight.height_over_span) heights.push_back(h);
+  for (double h : c.flight.height_over_span)
+    heights.push_back(std::isinf(h) ? std::nullopt : std::optional<double>(h));  // +inf: free air (case.hpp)
   std::vector<OperatingPoint> out;
   for (const auto& d : combos)
     for (const auto& h : heights)

@@ -9,6 +9,7 @@ import os
 import pathlib
 import re
 import subprocess
+import sys
 import tempfile
 import tomllib
 import unittest
@@ -320,6 +321,29 @@ class SolvePointTest(unittest.TestCase):
         with self.assertRaises(ValueError) as cm:
             vlmfig.solve_point(self.CASE)  # two alphas in the case, none given
         self.assertIn("alpha_deg", str(cm.exception))
+        # Only the swept quantity still missing is named.
+        sweep = tomllib.loads((EXAMPLES / "ground_effect_sweep.toml").read_text())
+        n_heights = len(sweep["flight"]["height_over_span"])
+        self.assertGreater(n_heights, 1)
+        with self.assertRaises(ValueError) as cm:
+            vlmfig.solve_point(sweep, alpha_deg=15.0)
+        msg = str(cm.exception)
+        self.assertIn("give height_over_span or free_air=True (the case sweeps %d heights)" % n_heights, msg)
+        self.assertNotIn("give alpha_deg", msg)
+        self.assertNotIn("flap_deflections_deg", msg)
+
+
+class ImportTest(unittest.TestCase):
+    def test_missing_numpy_fails_at_import_naming_the_interpreter(self):
+        # An interpreter that cannot import numpy (here: numpy blocked in
+        # sys.modules) must fail at `import vlmfig`, not at vlmfig.run.
+        code = "import sys; sys.modules['numpy'] = None; import vlmfig"
+        r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                           env=dict(os.environ), timeout=120)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("ImportError", r.stderr)
+        self.assertIn("NumPy cannot be imported by this interpreter, " + sys.executable, r.stderr)
+        self.assertIn("the module was built for ", r.stderr)
 
 
 if __name__ == "__main__":

@@ -13,6 +13,7 @@
 #include "vlmfig/io/diff.hpp"
 #include "vlmfig/io/toml_reader.hpp"
 #include "vlmfig/io/writers.hpp"
+#include "../support/scratch.hpp"
 
 namespace {
 
@@ -35,7 +36,8 @@ TEST_P(Golden, MatchesReference) {
       << expected_path << " missing: run tests/golden/regenerate.sh \"reason\"";
   const vlmfig::Case c = vlmfig::io::read_case_file(kDir / "cases" / (name + ".toml"));
   const auto now = vlmfig::io::to_json(vlmfig::analyze(c));
-  const auto old = vlmfig::io::read_result_file(expected_path.string());
+  auto old = vlmfig::io::read_result_file(expected_path.string());
+  old.erase("title");  // the case's title, stamped by the CLI (regenerate.sh): not a result
   vlmfig::io::DiffOptions opt;
   opt.rtol = 1e-10;
   opt.atol = 1e-12;
@@ -57,7 +59,7 @@ int run(const std::string& args) {
 }
 
 TEST(DiffCli, ExitCodes) {
-  const auto tmp = std::filesystem::temp_directory_path() / ("vlmfig_diff_" + std::to_string(::getpid()));
+  const auto tmp = vlmfig_test::scratch_dir("diff");
   std::filesystem::create_directories(tmp);
   const std::string a = (kDir / "expected" / "listed_1990.json").string();
   ASSERT_TRUE(std::filesystem::exists(a));

@@ -20,6 +20,7 @@
 #include "vlmfig/analysis.hpp"
 #include "vlmfig/io/writers.hpp"
 #include "vlmfig/solver.hpp"
+#include "../support/scratch.hpp"
 
 namespace fs = std::filesystem;
 
@@ -139,7 +140,10 @@ std::vector<BadInput> table() {
       "computation error (exit 1). Fix: call vlmfig::io::check_case(c) after the override";
   add("alpha < 0 in ground effect", "[flight]\nalpha_deg = -5.0\nheight_over_span = 0.5\n",
       {"flight.alpha_deg[0] = -5", "in ground effect"});
-  add("h/b 0", "[flight]\nheight_over_span = 0.0\n", {"flight.height_over_span[0] = 0", "must be finite and > 0"});
+  add("h/b 0", "[flight]\nheight_over_span = 0.0\n",
+      {"flight.height_over_span[0] = 0", "must be a number > 0 or \"free\""});
+  add("h/b a word other than \"free\"", "[flight]\nheight_over_span = [0.1, \"ground\"]\n",
+      {"flight.height_over_span[1] = \"ground\"", "must be a number or \"free\" (free air)"});
   add("wing touches the ground (TE flap down)",
       "[wake]\nmodel = \"flat\"\n[flight]\nalpha_deg = 4.0\nheight_over_span = 0.02\n" +
           flap("[[0.7, 0.0], [0.7, 0.25]]", "30.0"),
@@ -186,6 +190,8 @@ std::vector<BadInput> table() {
   // --- output
   add("unwritable output path", "[flight]\nalpha_deg = 10.0\n",
       {"cannot write the output file /nonexistent-vlmfig-dir/out.json"}, "-o /nonexistent-vlmfig-dir/out.json");
+  add("output path is a directory", "[flight]\nalpha_deg = 10.0\n", {"cannot write the output . (it is a directory)"},
+      "-o .");
   return t;
 }
 
@@ -209,7 +215,7 @@ std::string quote(const std::string& s) {
 }
 
 fs::path scratch() {
-  static const fs::path d = fs::temp_directory_path() / ("vlmfig-bad-input-" + std::to_string(::getpid()));
+  static const fs::path d = vlmfig_test::scratch_dir("bad_input");
   return d;
 }
 

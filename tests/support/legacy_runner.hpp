@@ -14,6 +14,8 @@
 #include <string>
 #include <unistd.h>
 
+#include "scratch.hpp"
+
 namespace vlmfig_test {
 
 struct LegacyRun {
@@ -62,15 +64,7 @@ inline std::map<std::string, std::string> parse_key_values(const std::string& te
   return kv;
 }
 
-inline std::filesystem::path scratch_dir(const std::string& tag) {
-  static std::atomic<int> counter{0};
-  const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-  auto dir = std::filesystem::temp_directory_path() /
-             ("vlmfig_" + tag + "_" + std::to_string(::getpid()) + "_" +
-              std::to_string(stamp) + "_" + std::to_string(counter++));
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+// scratch_dir(tag): scratch.hpp (under the build tree, removed at exit).
 
 // Runs `exe [case.nml] [args]` inside a scratch directory; the namelist text,
 // when given, is written to case.nml there first.

@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "test_util.hpp"
+#include "../support/scratch.hpp"
 
 namespace fs = std::filesystem;
 
@@ -36,7 +37,7 @@ std::string slurp(const fs::path& p) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("vlmfig_cli_run_test_" + name + "_" + std::to_string(::getpid()));
+  const fs::path d = vlmfig_test::process_scratch() / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

@@ -10,6 +10,7 @@
 #include <iterator>
 
 #include "test_util.hpp"
+#include "../support/scratch.hpp"
 
 namespace {
 struct CliRun {
@@ -20,7 +21,7 @@ struct CliRun {
 
 CliRun run_cli(const std::string& args) {
   const auto err_file =
-      std::filesystem::temp_directory_path() / ("vlmfig_cli_test_stderr_" + std::to_string(::getpid()));
+      vlmfig_test::process_scratch() / "stderr.txt";
   const std::string cmd = std::string(VLMFIG_CLI) + " " + args + " 2>" + err_file.string();
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
@@ -36,7 +37,7 @@ CliRun run_cli(const std::string& args) {
 std::string example(const char* name) { return std::string(VLMFIG_EXAMPLES_DIR) + "/" + name; }
 
 std::filesystem::path temp_file(const std::string& name, const std::string& text) {
-  const auto p = std::filesystem::temp_directory_path() / ("vlmfig_cli_test_" + name);
+  const auto p = vlmfig_test::process_scratch() / name;
   std::ofstream(p) << text;
   return p;
 }
@@ -62,7 +63,7 @@ TEST(Cli, EveryExampleRuns) {
 }
 
 TEST(Cli, OutputFileAndTable) {
-  const auto out = std::filesystem::temp_directory_path() / "vlmfig_cli_test_out.txt";
+  const auto out = vlmfig_test::process_scratch() / "out.txt";
   const CliRun r = run_cli("run " + example("listed_1990.toml") + " --format table -o " + out.string());
   ASSERT_EQ(r.status, 0) << r.out;
   std::ifstream in(out);
@@ -97,7 +98,7 @@ TEST(Cli, UnwritableOutputIsRefusedBeforeComputing) {
 }
 
 TEST(Cli, OutputFileIsWrittenWholeAndNoTemporaryIsLeft) {
-  const auto dir = std::filesystem::temp_directory_path() / "vlmfig_cli_atomic";
+  const auto dir = vlmfig_test::process_scratch() / "atomic";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const auto out = dir / "r.json";

@@ -24,6 +24,7 @@
 #include "vlmfig/io/vtk.hpp"
 #include "vlmfig/plot/svg.hpp"
 #include "vlmfig/plot/sweep_plots.hpp"
+#include "../support/scratch.hpp"
 
 namespace {
 
@@ -294,7 +295,7 @@ TEST(PlotSweep, AllFourPlotsHoldTheExpectedSeries) {
     EXPECT_EQ(cl.at(panel).series.size(), 8u) << panel;
   }
   const SvgSeries& s = cl.at("CL").series.at("hb0.4_f10");
-  EXPECT_EQ(s.label, "h/b = 0.4, flap 10 deg");
+  EXPECT_EQ(s.label, "h/b = 0.4, delta = 10 deg");
   ASSERT_EQ(s.n, 4);
   const double hb = 0.4;
   for (std::size_t i = 0; i < alphas.size(); ++i) {
@@ -302,7 +303,7 @@ TEST(PlotSweep, AllFourPlotsHoldTheExpectedSeries) {
     EXPECT_TRUE(vlmfig::test::near_rel(s.y[i], cl_of(alphas[i], &hb, 10), kDataRel));
     EXPECT_TRUE(vlmfig::test::near_rel(cl.at("CL_vortex").series.at("hb0.4_f10").y[i], 0.4 * cl_of(alphas[i], &hb, 10), kDataRel));
   }
-  EXPECT_EQ(cl.at("CL").series.at("free_f0").label, "free air, flap 0 deg");
+  EXPECT_EQ(cl.at("CL").series.at("free_f0").label, "free air, delta = 0 deg");
 
   // cm_cl: CM against CL.
   const auto cm = read_svg(set.files.at("cm_cl.svg"));
@@ -438,7 +439,7 @@ int run_cli(const std::string& args, std::string* out = nullptr) {
   return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("vlmfig_plot_test_" + name + "_" + std::to_string(::getpid()));
+  const fs::path d = vlmfig_test::process_scratch() / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

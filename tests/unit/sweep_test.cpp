@@ -15,6 +15,7 @@
 #include "vlmfig/analysis.hpp"
 #include "vlmfig/io/toml_reader.hpp"
 #include "vlmfig/io/writers.hpp"
+#include "../support/scratch.hpp"
 
 namespace io = vlmfig::io;
 
@@ -276,7 +277,7 @@ TEST(Journal, ParsesDropsATornLastLineAndRefusesDamage) {
 }
 
 TEST(Journal, WriterReplacesWholeAppendsAndRemoves) {
-  const auto dir = std::filesystem::temp_directory_path() / "vlmfig_sweep_test_journal";
+  const auto dir = vlmfig_test::process_scratch() / "journal";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "r.json.partial").string();

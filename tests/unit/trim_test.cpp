@@ -14,6 +14,7 @@
 
 #include "test_util.hpp"
 #include "vlmfig/io/toml_reader.hpp"
+#include "../support/scratch.hpp"
 
 namespace {
 
@@ -45,7 +46,7 @@ CliRun run_cli(const std::string& args) {
   return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
 }
 std::filesystem::path temp_file(const std::string& name, const std::string& text) {
-  const auto p = std::filesystem::temp_directory_path() / ("vlmfig_trim_test_" + name);
+  const auto p = vlmfig_test::process_scratch() / name;
   std::ofstream(p) << text;
   return p;
 }
@@ -208,8 +209,8 @@ TEST(Trim, SelectFlap) {
 
 TEST(TrimCli, TrimmedPointReRunThroughVlmfigRun) {
   const auto case_file = temp_file("elevon.toml", elevon_case(0.62));
-  const auto out = std::filesystem::temp_directory_path() / "vlmfig_trim_test_out.json";
-  const auto svg = std::filesystem::temp_directory_path() / "vlmfig_trim_test_out.svg";
+  const auto out = vlmfig_test::process_scratch() / "out.json";
+  const auto svg = vlmfig_test::process_scratch() / "out.svg";
   const CliRun r = run_cli("trim " + case_file.string() + " --cl 0.5 --height-over-span 0.2 0.5 free --flap 0 -o " +
                            out.string() + " --svg " + svg.string());
   ASSERT_EQ(r.status, 0) << r.out;
@@ -255,7 +256,7 @@ TEST(TrimCli, TrimmedPointReRunThroughVlmfigRun) {
 
 TEST(TrimCli, RefusalExitsTwoWithReasonAndNoFile) {
   const auto case_file = temp_file("elevon2.toml", elevon_case(0.62));
-  const auto out = std::filesystem::temp_directory_path() / "vlmfig_trim_test_refused.json";
+  const auto out = vlmfig_test::process_scratch() / "refused.json";
   std::filesystem::remove(out);
   const CliRun r = run_cli("trim " + case_file.string() + " --cl 0.5 --max-deflection 2 -o " + out.string());
   EXPECT_EQ(r.status, 2) << r.out;

@@ -22,6 +22,7 @@
 #include "vlmfig/images.hpp"
 #include "vlmfig/io/toml_reader.hpp"
 #include "vlmfig/io/vtk.hpp"
+#include "../support/scratch.hpp"
 
 namespace {
 
@@ -104,7 +105,7 @@ deflection_deg = [10.0]
 )";
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("vlmfig_vtk_test_" + name + "_" + std::to_string(::getpid()));
+  const fs::path d = vlmfig_test::process_scratch() / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

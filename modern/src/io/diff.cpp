@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -13,81 +14,167 @@
 namespace vlmfig::io {
 namespace {
 
-bool ignored(const std::string& path, const DiffOptions& opt) {
-  for (const auto& p : opt.ignore) {
-    if (path == p) return true;
-    if (!p.empty() && (p.back() == '.' || p.back() == '[') && path.rfind(p, 0) == 0) return true;
-    if (path.rfind(p + ".", 0) == 0 || path.rfind(p + "[", 0) == 0) return true;
+// A path or pattern as components: "points[3].CL" -> points, [3], CL.
+std::vector<std::string> components(const std::string& path) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const char ch = path[i];
+    if (ch == '.') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else if (ch == '[') {
+      if (!cur.empty()) out.push_back(cur);
+      const std::size_t close = path.find(']', i);
+      cur = path.substr(i, close == std::string::npos ? std::string::npos : close - i + 1);
+      out.push_back(cur);
+      cur.clear();
+      if (close == std::string::npos) break;
+      i = close;
+    } else {
+      cur += ch;
+    }
   }
+  if (!cur.empty()) out.push_back(cur);
+  return out;
+}
+
+struct Pattern {
+  std::string text;
+  std::vector<std::string> parts;
+  bool bare_key = false, prefix = false;
+};
+
+bool component_matches(const std::string& pat, const std::string& c) {
+  if (pat == c) return true;
+  const bool c_index = !c.empty() && c[0] == '[';
+  if (pat == "[*]") return c_index;
+  if (pat == "*") return !c_index;
   return false;
 }
 
-void walk(const nlohmann::json& a, const nlohmann::json& b, const std::string& path, const DiffOptions& opt,
-          DiffResult& out) {
-  if (ignored(path, opt)) return;
-  auto add = [&](const std::string& ov, const std::string& nv) {
-    FieldDiff d;
-    d.path = path.empty() ? "(document)" : path;
-    d.old_value = ov;
-    d.new_value = nv;
-    out.differences.push_back(d);
-  };
-  if (a.is_number() && b.is_number()) {
-    const double x = a.get<double>(), y = b.get<double>();
-    ++out.compared_numbers;
-    const double diff = std::fabs(y - x), scale = std::max(std::fabs(x), std::fabs(y));
-    const double rel = scale > 0 ? diff / scale : 0.0;
-    if (!(diff <= opt.atol + opt.rtol * scale) && !(std::isnan(x) && std::isnan(y))) {
+bool matches(const Pattern& p, const std::string& path, const std::vector<std::string>& parts) {
+  if (p.prefix) return path.rfind(p.text, 0) == 0;
+  if (p.bare_key) return std::find(parts.begin(), parts.end(), p.text) != parts.end();
+  if (p.parts.size() > parts.size()) return false;
+  for (std::size_t i = 0; i < p.parts.size(); ++i)
+    if (!component_matches(p.parts[i], parts[i])) return false;
+  return true;
+}
+
+// The fields of a point that --coefficients compares.
+bool coefficient_field(const std::vector<std::string>& parts) {
+  static const std::set<std::string> keep = {"index",        "alpha_deg",    "height_over_span", "flap_deflections_deg",
+                                             "CL_potential", "CL_vortex",    "CL",               "CM_potential",
+                                             "CM_vortex",    "CM",           "Kp",               "Kv",
+                                             "derivatives"};
+  if (parts.empty()) return true;  // the document
+  if (parts[0] != "points") return parts[0] == "schema";
+  if (parts.size() < 3) return true;  // points, points[i]
+  return keep.count(parts[2]) != 0;
+}
+
+struct Walk {
+  const DiffOptions& opt;
+  std::vector<Pattern> patterns;
+  std::vector<bool> hit;
+  DiffResult& out;
+
+  bool skipped(const std::string& path) {
+    if (path.empty()) return false;
+    const auto parts = components(path);
+    if (opt.coefficients_only && !coefficient_field(parts)) return true;
+    bool skip = false;
+    for (std::size_t i = 0; i < patterns.size(); ++i)
+      if (matches(patterns[i], path, parts)) {
+        hit[i] = true;
+        skip = true;
+      }
+    return skip;
+  }
+
+  void walk(const nlohmann::json& a, const nlohmann::json& b, const std::string& path) {
+    if (skipped(path)) return;
+    auto add = [&](const std::string& ov, const std::string& nv) {
       FieldDiff d;
-      d.path = path;
-      d.old_value = a.dump();
-      d.new_value = b.dump();
-      d.abs_diff = diff;
-      d.rel_diff = rel;
-      d.numeric = true;
+      d.path = path.empty() ? "(document)" : path;
+      d.old_value = ov;
+      d.new_value = nv;
       out.differences.push_back(d);
-    } else {
-      out.max_rel_within = std::max(out.max_rel_within, rel);
-    }
-    return;
-  }
-  if (a.is_object() && b.is_object()) {
-    std::set<std::string> keys;
-    for (auto it = a.begin(); it != a.end(); ++it) keys.insert(it.key());
-    for (auto it = b.begin(); it != b.end(); ++it) keys.insert(it.key());
-    for (const auto& k : keys) {
-      const std::string p = path.empty() ? k : path + "." + k;
-      if (ignored(p, opt)) continue;
-      const bool ia = a.contains(k), ib = b.contains(k);
-      if (ia && ib) {
-        walk(a.at(k), b.at(k), p, opt, out);
+    };
+    if (a.is_number() && b.is_number()) {
+      const double x = a.get<double>(), y = b.get<double>();
+      ++out.compared_numbers;
+      const double diff = std::fabs(y - x), scale = std::max(std::fabs(x), std::fabs(y));
+      const double rel = scale > 0 ? diff / scale : 0.0;
+      if (!(diff <= opt.atol + opt.rtol * scale) && !(std::isnan(x) && std::isnan(y))) {
+        FieldDiff d;
+        d.path = path;
+        d.old_value = a.dump();
+        d.new_value = b.dump();
+        d.abs_diff = diff;
+        d.rel_diff = rel;
+        d.numeric = true;
+        out.differences.push_back(d);
+        out.max_rel_beyond = std::max(out.max_rel_beyond, rel);
       } else {
-        FieldDiff d;
-        d.path = p;
-        d.old_value = ia ? a.at(k).dump() : "(missing)";
-        d.new_value = ib ? b.at(k).dump() : "(missing)";
-        out.differences.push_back(d);
+        ++out.numbers_within;
+        out.max_rel_within = std::max(out.max_rel_within, rel);
       }
+      return;
     }
-    return;
-  }
-  if (a.is_array() && b.is_array()) {
-    const std::size_t n = std::max(a.size(), b.size());
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::string p = path + "[" + std::to_string(i) + "]";
-      if (i < a.size() && i < b.size()) {
-        walk(a[i], b[i], p, opt, out);
-      } else if (!ignored(p, opt)) {
-        FieldDiff d;
-        d.path = p;
-        d.old_value = i < a.size() ? a[i].dump() : "(missing)";
-        d.new_value = i < b.size() ? b[i].dump() : "(missing)";
-        out.differences.push_back(d);
+    if (a.is_object() && b.is_object()) {
+      std::set<std::string> keys;
+      for (auto it = a.begin(); it != a.end(); ++it) keys.insert(it.key());
+      for (auto it = b.begin(); it != b.end(); ++it) keys.insert(it.key());
+      for (const auto& k : keys) {
+        const std::string p = path.empty() ? k : path + "." + k;
+        const bool ia = a.contains(k), ib = b.contains(k);
+        if (ia && ib) {
+          walk(a.at(k), b.at(k), p);
+        } else if (!skipped(p)) {
+          FieldDiff d;
+          d.path = p;
+          d.old_value = ia ? a.at(k).dump() : "(missing)";
+          d.new_value = ib ? b.at(k).dump() : "(missing)";
+          out.differences.push_back(d);
+        }
       }
+      return;
     }
-    return;
+    if (a.is_array() && b.is_array()) {
+      const std::size_t n = std::max(a.size(), b.size());
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::string p = path + "[" + std::to_string(i) + "]";
+        if (i < a.size() && i < b.size()) {
+          walk(a[i], b[i], p);
+        } else if (!skipped(p)) {
+          FieldDiff d;
+          d.path = p;
+          d.old_value = i < a.size() ? a[i].dump() : "(missing)";
+          d.new_value = i < b.size() ? b[i].dump() : "(missing)";
+          out.differences.push_back(d);
+        }
+      }
+      return;
+    }
+    if (a != b) add(a.dump(), b.dump());
   }
-  if (a != b) add(a.dump(), b.dump());
+};
+
+// Every path of a document (to tell whether an ignore pattern names a field).
+void mark_patterns(const nlohmann::json& j, const std::string& path, const std::vector<Pattern>& pats,
+                   std::vector<bool>& hit) {
+  if (!path.empty()) {
+    const auto parts = components(path);
+    for (std::size_t i = 0; i < pats.size(); ++i)
+      if (!hit[i] && matches(pats[i], path, parts)) hit[i] = true;
+  }
+  if (j.is_object())
+    for (auto it = j.begin(); it != j.end(); ++it)
+      mark_patterns(it.value(), path.empty() ? it.key() : path + "." + it.key(), pats, hit);
+  else if (j.is_array())
+    for (std::size_t i = 0; i < j.size(); ++i) mark_patterns(j[i], path + "[" + std::to_string(i) + "]", pats, hit);
 }
 
 void check_schema(const nlohmann::json& j, const std::string& name) {
@@ -110,7 +197,27 @@ DiffResult diff_results(const nlohmann::json& old_doc, const nlohmann::json& new
   check_schema(old_doc, "old");
   check_schema(new_doc, "new");
   DiffResult r;
-  walk(old_doc, new_doc, "", opt, r);
+  Walk w{opt, {}, {}, r};
+  for (const auto& text : opt.ignore) {
+    if (text.empty()) throw DiffInputError("--ignore: an empty pattern");
+    Pattern p;
+    p.text = text;
+    p.prefix = text.back() == '.' || text.back() == '[';
+    p.parts = components(text);
+    p.bare_key = !p.prefix && text.find_first_of(".[") == std::string::npos && text != "*";
+    w.patterns.push_back(p);
+  }
+  std::vector<bool> exists(w.patterns.size(), false);
+  mark_patterns(old_doc, "", w.patterns, exists);
+  mark_patterns(new_doc, "", w.patterns, exists);
+  for (std::size_t i = 0; i < w.patterns.size(); ++i)
+    if (!exists[i])
+      throw DiffInputError("--ignore " + w.patterns[i].text +
+                           ": matches no field of either file (paths look like solver, points[0].CL, "
+                           "points[*].strips, points[*].wake.residual_deg; a bare key such as strips matches at "
+                           "any depth)");
+  w.hit.assign(w.patterns.size(), false);
+  w.walk(old_doc, new_doc, "");
   return r;
 }
 
@@ -138,9 +245,36 @@ std::string format_diff(const DiffResult& d, const std::string& old_name, const 
     if (f.numeric) o << "  (abs " << num("%.3e", f.abs_diff) << ", rel " << num("%.3e", f.rel_diff) << ")";
     o << "\n";
   }
-  o << (d.equal() ? "equal" : std::to_string(d.differences.size()) + " difference(s)") << " within rtol "
-    << num("%g", opt.rtol) << ", atol " << num("%g", opt.atol) << "; " << d.compared_numbers
-    << " numbers compared, largest relative difference within tolerance " << num("%.3e", d.max_rel_within) << "\n";
+  const std::string tol = "rtol " + num("%g", opt.rtol) + ", atol " + num("%g", opt.atol);
+  const std::string scope = opt.coefficients_only ? " (coefficients only)" : "";
+  if (d.equal()) {
+    o << "equal" << scope << ": all " << d.compared_numbers << " numbers agree within " << tol
+      << (d.max_rel_within == 0.0 ? " (all identical)"
+                                  : "; the largest relative difference is " + num("%.3e", d.max_rel_within))
+      << "\n";
+    return o.str();
+  }
+  if (d.differences.size() > 10) {
+    std::map<std::string, int> by_field;  // indices as [*]
+    for (const auto& f : d.differences) {
+      std::string key;
+      for (const auto& c : components(f.path))
+        key += c[0] == '[' ? std::string("[*]") : (key.empty() ? "" : ".") + c;
+      ++by_field[key];
+    }
+    o << "differences by field:\n";
+    for (const auto& [k, n] : by_field) o << "  " << k << ": " << n << "\n";
+  }
+  const int numeric = static_cast<int>(std::count_if(d.differences.begin(), d.differences.end(),
+                                                     [](const FieldDiff& f) { return f.numeric; }));
+  o << "DIFFERENT" << scope << ": " << d.differences.size() << " field(s) differ beyond " << tol << " ("
+    << numeric << " of " << d.compared_numbers << " numbers";
+  if (numeric > 0) o << ", largest relative difference " << num("%.3e", d.max_rel_beyond);
+  o << "; " << (d.differences.size() - static_cast<std::size_t>(numeric)) << " other fields)";
+  if (d.numbers_within > 0)
+    o << "; the other " << d.numbers_within << " numbers agree"
+      << (d.max_rel_within == 0.0 ? " exactly" : " to within " + num("%.3e", d.max_rel_within) + " relative");
+  o << "\n";
   return o.str();
 }
 

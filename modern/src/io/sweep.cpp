@@ -249,6 +249,7 @@ std::pair<Result, ResultMeta> merge_shards(const std::vector<std::pair<std::stri
   for (auto& [idx, pp] : points) base.points.push_back(std::move(pp.first));
   ResultMeta meta;
   meta.case_fingerprint = fingerprint;
+  meta.title = header.contains("title") && header.at("title").is_string() ? header.at("title").get<std::string>() : "";
   return {base, meta};
 }
 
@@ -284,6 +285,53 @@ std::vector<std::string> point_warnings(const PointResult& p, const WakeOptions&
     os << describe_point(p) << ": influence matrix ill-conditioned (rcond " << p.rcond << " < " << kRcondWarnBelow
        << "; fewer than 5 significant digits guaranteed)";
     w.push_back(os.str());
+  }
+  return w;
+}
+
+std::vector<std::string> point_warnings(const PointResult& p, const WakeOptions& wake, const Model& model) {
+  std::vector<std::string> w = point_warnings(p, wake);
+  // The 1990 wake iteration (QUIRKS.md Q3, Q11, Q14) moves every node one
+  // step from its flat position and measures the angle against that flat
+  // node, so its residual need not fall: say so, and what the reference does.
+  if (!w.empty() && p.wake.model == WakeModel::relaxed && !p.wake.converged && !model.wake_traced_node_to_node)
+    w.front() += "; this is the 1990 wake iteration's behaviour (legacy wake move, legacy_fortran/QUIRKS.md Q3 and "
+                 "Q14: each node is moved one step from its flat position, so the residual need not fall); the "
+                 "reference variant traces the wake node to node and converges to wake.tolerance_deg "
+                 "(--variant reference)";
+  return w;
+}
+
+std::vector<std::string> case_warnings(const Case& c) {
+  std::vector<std::string> w;
+  // Angles are degrees. A case whose every nonzero angle (alpha and flap
+  // deflections) is below 1 deg in magnitude looks like one written in
+  // radians (0.1..0.4 rad = 6..23 deg).
+  std::vector<std::string> listed;
+  bool any_nonzero = false, all_small = true;
+  auto look = [&](const std::string& key, const std::vector<double>& v) {
+    bool here = false;
+    for (double a : v) {
+      if (a == 0.0) continue;
+      any_nonzero = here = true;
+      all_small = all_small && std::fabs(a) < 1.0;
+    }
+    if (here) {
+      std::ostringstream os;
+      os << key << " = [";
+      for (std::size_t i = 0; i < v.size() && i < 6; ++i) os << (i ? ", " : "") << v[i];
+      os << (v.size() > 6 ? ", ...]" : "]");
+      listed.push_back(os.str());
+    }
+  };
+  look("flight.alpha_deg", c.flight.alpha_deg);
+  for (std::size_t f = 0; f < c.flaps.size(); ++f)
+    look("flaps[" + std::to_string(f) + "].deflection_deg", c.flaps[f].deflection_deg);
+  if (any_nonzero && all_small) {
+    std::string text;
+    for (const auto& l : listed) text += (text.empty() ? "" : ", ") + l;
+    w.push_back("every angle of the case is below 1 deg (" + text +
+                "): angles are in degrees; were they given in radians?");
   }
   return w;
 }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <toml++/toml.h>
@@ -190,13 +191,34 @@ void read_wake(const toml::table& t, WakeOptions& w) {
   }
 }
 
+// flight.height_over_span: a number, "free" (free air), or an array of
+// them; free air is stored as +infinity (case.hpp), so a ground sweep can
+// be referred to free air within one case.
+std::vector<double> get_heights(const toml::node& n, const std::string& key) {
+  auto one = [](const toml::node& e, const std::string& k) {
+    if (auto s = e.value_exact<std::string>()) {
+      if (*s == "free") return std::numeric_limits<double>::infinity();
+      throw CaseError(ValidationIssue{k, "must be a number or \"free\" (free air)", "\"" + *s + "\""});
+    }
+    if (e.value_exact<double>() || e.value_exact<int64_t>()) return get_number(e, k);
+    wrong_type(e, k, "a number or \"free\" (free air)");
+  };
+  std::vector<double> out;
+  if (const toml::array* a = n.as_array()) {
+    for (std::size_t i = 0; i < a->size(); ++i) out.push_back(one(*a->get(i), key + "[" + std::to_string(i) + "]"));
+    return out;
+  }
+  out.push_back(one(n, key));
+  return out;
+}
+
 void read_flight(const toml::table& t, FlightOptions& f) {
   const std::string s = "flight";
   check_keys(t, s, {"alpha_deg", "height_over_span"});
   for (auto&& [k, v] : t) {
     const std::string key = join(s, k.str());
     if (k == "alpha_deg") f.alpha_deg = get_numbers(v, key);
-    else if (k == "height_over_span") f.height_over_span = get_numbers(v, key);
+    else if (k == "height_over_span") f.height_over_span = get_heights(v, key);
   }
 }
 
@@ -478,6 +500,9 @@ void check_case(const Case& c) {
 }
 
 Case read_case_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw CaseError("", path.string() + " is a directory, not a case file (give the .toml file in it)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw CaseError("", "cannot open case file " + path.string());
   std::ostringstream ss;

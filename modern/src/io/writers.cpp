@@ -1,6 +1,8 @@
 // io/writers.cpp
 #include "vlmfig/io/writers.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -62,6 +64,7 @@ nlohmann::json to_json(const Result& r, const ResultMeta& meta) {
   j["variant"] = std::string(to_string(r.variant));
   j["solver"] = r.solver;
   if (!meta.case_fingerprint.empty()) j["case_fingerprint"] = meta.case_fingerprint;
+  if (!meta.title.empty()) j["title"] = meta.title;  // the case's title (plot titles; trim writes it too)
   if (meta.shard)
     j["shard"] = {{"index", meta.shard->index},
                   {"count", meta.shard->count},
@@ -102,10 +105,10 @@ std::string write_json_meta(const Result& r, const ResultMeta& meta) {
 }
 
 namespace {
-std::string num(double v) {
+std::string num(double v) {  // shortest text that reads back to the same double (0.1, not 0.10000000000000001)
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
 // Field access for the JSON readers: a clear message naming the field.
@@ -213,6 +216,7 @@ ResultMeta meta_from_json(const nlohmann::json& j) {
   ResultMeta m;
   if (j.contains("case_fingerprint") && j.at("case_fingerprint").is_string())
     m.case_fingerprint = j.at("case_fingerprint").get<std::string>();
+  if (j.contains("title") && j.at("title").is_string()) m.title = j.at("title").get<std::string>();
   if (j.contains("shard")) {
     const auto& s = j.at("shard");
     if (!s.is_object() || !s.contains("index") || !s.contains("count") || !s.contains("total_points") ||
@@ -231,7 +235,19 @@ std::string write_csv(const Result& r) {
   os << "alpha_deg,height_over_span";
   for (std::size_t f = 0; f < nflaps; ++f) os << ",flap" << f << "_deflection_deg";
   os << ",CL_potential,CL_vortex,CL,CM_potential,CM_vortex,CM,Kp,Kv,wake_model,wake_iterations,wake_converged,"
-        "wake_residual_deg,rcond,rcond_warn_below,index\n";
+        "wake_residual_deg,rcond,rcond_warn_below,index";
+  // Derivative columns when the case asked for them ([derivatives]); empty
+  // cells where a point has none.
+  bool d_alpha = false;
+  std::size_t d_flaps = 0;
+  for (const PointResult& p : r.points)
+    if (p.derivatives) {
+      d_alpha = d_alpha || p.derivatives->dCL_dalpha_per_deg.has_value();
+      d_flaps = std::max(d_flaps, p.derivatives->dCL_ddelta_per_deg.size());
+    }
+  if (d_alpha) os << ",dCL_dalpha_per_deg,dCM_dalpha_per_deg";
+  for (std::size_t f = 0; f < d_flaps; ++f) os << ",dCL_ddelta" << f << "_per_deg,dCM_ddelta" << f << "_per_deg";
+  os << "\n";
   for (const PointResult& p : r.points) {
     os << num(p.point.alpha_deg) << "," << (p.point.height_over_span ? num(*p.point.height_over_span) : "");
     for (double d : p.point.flap_deflections_deg) os << "," << num(d);
@@ -240,7 +256,17 @@ std::string write_csv(const Result& r) {
        << "," << num(l.CM_vortex) << "," << num(l.CM) << "," << num(l.Kp) << "," << num(l.Kv) << ","
        << to_string(p.wake.model) << "," << p.wake.iterations << "," << (p.wake.converged ? "true" : "false") << ","
        << num(p.wake.residual_deg) << "," << (p.rcond > 0.0 ? num(p.rcond) : "") << "," << num(kRcondWarnBelow)
-       << "," << p.index << "\n";
+       << "," << p.index;
+    const auto opt = [](const std::optional<double>& v) { return v ? num(*v) : std::string(); };
+    if (d_alpha)
+      os << "," << (p.derivatives ? opt(p.derivatives->dCL_dalpha_per_deg) : "") << ","
+         << (p.derivatives ? opt(p.derivatives->dCM_dalpha_per_deg) : "");
+    for (std::size_t f = 0; f < d_flaps; ++f) {
+      const bool has = p.derivatives && f < p.derivatives->dCL_ddelta_per_deg.size();
+      os << "," << (has ? num(p.derivatives->dCL_ddelta_per_deg[f]) : "") << ","
+         << (has ? num(p.derivatives->dCM_ddelta_per_deg[f]) : "");
+    }
+    os << "\n";
   }
   return os.str();
 }

@@ -15,9 +15,12 @@
 namespace vlmfig::plot {
 namespace {
 
-// Colour-blind-safe palette (Okabe-Ito), then greys.
+// Colour-blind-safe palette (Okabe-Ito without its pale yellow, which is
+// hard to see on white, then a dark grey and purple). Beyond the palette a
+// series keeps a colour but changes its marker and line pattern (shape
+// cycles below), so series k and k + 9 never look alike.
 constexpr const char* kPalette[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00",
-                                    "#56B4E9", "#000000", "#F0E442", "#777777", "#AA4499"};
+                                    "#56B4E9", "#000000", "#777777", "#AA4499"};
 constexpr int kPaletteSize = static_cast<int>(sizeof kPalette / sizeof kPalette[0]);
 
 // Cell of one panel (pixels) and the plot area inside it.
@@ -78,9 +81,31 @@ std::vector<std::string> wrap(const std::string& text, std::size_t width) {
   return lines;
 }
 
-void marker(std::ostringstream& s, double x, double y, const char* color, bool hollow) {
-  s << "<circle cx=\"" << px(x) << "\" cy=\"" << px(y) << "\" r=\"3.2\" fill=\"" << (hollow ? "white" : color)
-    << "\" stroke=\"" << color << "\" stroke-width=\"1.2\"/>";
+// Marker shape 0 circle, 1 square, 2 triangle, 3 diamond (palette cycles).
+void marker(std::ostringstream& s, double x, double y, const char* color, bool hollow, int shape = 0) {
+  const std::string paint = std::string("fill=\"") + (hollow ? "white" : color) + "\" stroke=\"" + color +
+                            "\" stroke-width=\"1.2\"";
+  switch (shape % 4) {
+    case 1:
+      s << "<rect x=\"" << px(x - 3.0) << "\" y=\"" << px(y - 3.0) << "\" width=\"6.00\" height=\"6.00\" " << paint
+        << "/>";
+      break;
+    case 2:
+      s << "<polygon points=\"" << px(x) << "," << px(y - 3.8) << " " << px(x + 3.5) << "," << px(y + 2.6) << " "
+        << px(x - 3.5) << "," << px(y + 2.6) << "\" " << paint << "/>";
+      break;
+    case 3:
+      s << "<polygon points=\"" << px(x) << "," << px(y - 4.0) << " " << px(x + 4.0) << "," << px(y) << " " << px(x)
+        << "," << px(y + 4.0) << " " << px(x - 4.0) << "," << px(y) << "\" " << paint << "/>";
+      break;
+    default:
+      s << "<circle cx=\"" << px(x) << "\" cy=\"" << px(y) << "\" r=\"3.2\" " << paint << "/>";
+  }
+}
+// Line pattern of a palette cycle (sr.dashed: always "6 4").
+const char* cycle_dash(int cycle) {
+  static const char* kDash[] = {"", "6 4", "2 3", "8 3 2 3"};
+  return kDash[cycle % 4];
 }
 
 void render_panel(std::ostringstream& s, const Panel& p, double ox, double oy) {
@@ -132,6 +157,9 @@ void render_panel(std::ostringstream& s, const Panel& p, double ox, double oy) {
     const Series& sr = p.series[k];
     const int ci = sr.color >= 0 ? sr.color : static_cast<int>(k);
     const char* color = kPalette[ci % kPaletteSize];
+    const int cycle = ci / kPaletteSize;
+    const std::string dash = sr.dashed ? "6 4" : cycle_dash(cycle);
+    const std::string dash_attr = dash.empty() ? "" : " stroke-dasharray=\"" + dash + "\"";
     std::vector<std::pair<double, double>> pts;
     const std::size_t n = std::min(sr.x.size(), sr.y.size());
     for (std::size_t i = 0; i < n; ++i)
@@ -143,14 +171,13 @@ void render_panel(std::ostringstream& s, const Panel& p, double ox, double oy) {
     for (std::size_t i = 0; i < pts.size(); ++i) s << (i ? " " : "") << number_text(pts[i].second);
     s << "\">\n";
     if (sr.style != Style::markers && pts.size() > 1) {
-      s << "<polyline fill=\"none\" stroke=\"" << color << "\" stroke-width=\"1.6\""
-        << (sr.dashed ? " stroke-dasharray=\"6 4\"" : "") << " points=\"";
+      s << "<polyline fill=\"none\" stroke=\"" << color << "\" stroke-width=\"1.6\"" << dash_attr << " points=\"";
       for (std::size_t i = 0; i < pts.size(); ++i)
         s << (i ? " " : "") << px(X(pts[i].first)) << "," << px(Y(pts[i].second));
       s << "\"/>\n";
     }
     if (sr.style != Style::line || pts.size() == 1) {
-      for (const auto& [x, y] : pts) marker(s, X(x), Y(y), color, sr.hollow);
+      for (const auto& [x, y] : pts) marker(s, X(x), Y(y), color, sr.hollow, cycle);
       s << "\n";
     }
     s << "</g>\n";
@@ -161,9 +188,8 @@ void render_panel(std::ostringstream& s, const Panel& p, double ox, double oy) {
     s << "<g class=\"legend\">";
     if (sr.style != Style::markers)
       s << "<line x1=\"" << px(lx) << "\" y1=\"" << px(ly) << "\" x2=\"" << px(lx + 22) << "\" y2=\"" << px(ly)
-        << "\" stroke=\"" << color << "\" stroke-width=\"1.6\"" << (sr.dashed ? " stroke-dasharray=\"6 4\"" : "")
-        << "/>";
-    if (sr.style != Style::line) marker(s, lx + 11, ly, color, sr.hollow);
+        << "\" stroke=\"" << color << "\" stroke-width=\"1.6\"" << dash_attr << "/>";
+    if (sr.style != Style::line) marker(s, lx + 11, ly, color, sr.hollow, cycle);
     for (std::size_t l = 0; l < lines.size(); ++l)
       s << "<text x=\"" << px(lx + 28) << "\" y=\"" << px(ly + 4 + 13.0 * static_cast<double>(l))
         << "\" font-size=\"10\">" << xml_escape(lines[l]) << "</text>";

@@ -75,7 +75,9 @@ std::string id_num(double v) {  // ids: no '-' ambiguity
 
 std::string flaps_label(const std::vector<double>& f) {
   if (f.empty()) return "";
-  std::string s = f.size() == 1 ? "flap " : "flaps ";
+  // The deflection(s) of the setting, in [[flaps]] order ("flap #n" names
+  // a flap, "delta" its deflection).
+  std::string s = "delta = ";
   for (std::size_t i = 0; i < f.size(); ++i) s += (i ? "/" : "") + g(f[i]);
   return s + " deg";
 }
@@ -417,14 +419,14 @@ PlotSet make_sweep_plots(const json& doc, const PlotOptions& opt) {
             if (pts[i].dCL_ddelta.size() <= fl) continue;
             if (pts[i].hb) ground.push_back(i);
             else
-              free_notes.push_back("flap " + std::to_string(fl) + ", alpha = " + g(key.alpha) + " deg, free air: dCL/ddelta = " +
+              free_notes.push_back("flap #" + std::to_string(fl) + ", alpha = " + g(key.alpha) + " deg, free air: dCL/ddelta = " +
                                    g(pts[i].dCL_ddelta[fl]) + ", dCM/ddelta = " + g(pts[i].dCM_ddelta[fl]) + " per deg");
           }
           if (ground.empty()) continue;
           std::stable_sort(ground.begin(), ground.end(), [&](std::size_t a, std::size_t b) { return *pts[a].hb < *pts[b].hb; });
           Series sl, sm;
           sl.id = sm.id = "flap" + std::to_string(fl) + "_a" + id_num(key.alpha) + flaps_id(key.flaps);
-          sl.label = sm.label = "flap " + std::to_string(fl) + ", alpha = " + g(key.alpha) + " deg" +
+          sl.label = sm.label = "flap #" + std::to_string(fl) + ", alpha = " + g(key.alpha) + " deg" +
                                 (key.flaps.empty() ? "" : ", " + flaps_label(key.flaps));
           for (std::size_t i : ground) {
             sl.x.push_back(*pts[i].hb);
@@ -437,7 +439,7 @@ PlotSet make_sweep_plots(const json& doc, const PlotOptions& opt) {
         }
       f.panels.push_back(std::move(pl));
       f.panels.push_back(std::move(pm));
-      f.notes.push_back("central differences of the result ([derivatives] flap_step_deg); flap n = [[flaps]] entry n");
+      f.notes.push_back("central differences of the result ([derivatives] flap_step_deg); flap #n = [[flaps]] entry n");
       for (const std::string& n : free_notes) f.notes.push_back(n);
       set.files["control_derivatives.svg"] = render_svg(f);
     }

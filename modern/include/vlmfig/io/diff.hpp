@@ -5,6 +5,15 @@
 // strings, booleans and nulls must be identical; a key or array element
 // present on one side only is a difference. Paths read like
 // `points[0].wake.residual_deg`.
+//
+// Ignore patterns (DiffOptions::ignore) name a field and everything under
+// it: a path (`solver`, `points[0].wake`), with `[*]` for any index and `*`
+// for any key (`points[*].strips`, `points[*].*.residual_deg`); a bare key
+// (`strips`) matches that key at any depth; a pattern ending in '.' or '['
+// is a prefix. A pattern that matches no field of either document is an
+// error (DiffInputError): a typo must not pass as "equal".
+// coefficients_only compares only each point's operating point, force and
+// moment coefficients and derivatives (not strips, wake, rcond, geometry).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -22,7 +31,8 @@ class DiffInputError : public std::runtime_error {
 struct DiffOptions {
   double rtol = 1e-9;
   double atol = 1e-12;
-  std::vector<std::string> ignore;  // exact paths (or path prefixes ending in '.') to skip
+  std::vector<std::string> ignore;  // patterns of fields to skip (above)
+  bool coefficients_only = false;
 };
 
 struct FieldDiff {
@@ -35,7 +45,9 @@ struct FieldDiff {
 struct DiffResult {
   std::vector<FieldDiff> differences;  // beyond tolerance, document order
   int compared_numbers = 0;
+  int numbers_within = 0;       // numbers equal within tolerance
   double max_rel_within = 0.0;  // largest relative difference that was within tolerance
+  double max_rel_beyond = 0.0;  // largest relative difference of the numbers that differ
   bool equal() const { return differences.empty(); }
 };
 
@@ -44,7 +56,8 @@ DiffResult diff_results(const nlohmann::json& old_doc, const nlohmann::json& new
 // Reads and parses a file; throws DiffInputError (missing file, not JSON,
 // schema mismatch) with a message naming the file.
 nlohmann::json read_result_file(const std::string& path);
-// Human-readable report; `old_name`/`new_name` label the sides.
+// Human-readable report; `old_name`/`new_name` label the sides. Beyond 10
+// differences it ends with their count per field, indices as [*].
 std::string format_diff(const DiffResult& d, const std::string& old_name, const std::string& new_name,
                         const DiffOptions& opt);
 

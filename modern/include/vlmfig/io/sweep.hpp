@@ -101,6 +101,14 @@ std::string describe_point(const PointResult& p);
 // describe_point: a relaxed wake that did not converge (a flat wake is not
 // iterated, so never), rcond below kRcondWarnBelow (0 = not estimated: none).
 std::vector<std::string> point_warnings(const PointResult& p, const WakeOptions& wake);
+// The same, and for a point of the 1990 wake iteration (model without
+// wake_traced_node_to_node) the unconverged-wake warning says that this is
+// that iteration's behaviour (QUIRKS.md Q3) and what the reference gives.
+std::vector<std::string> point_warnings(const PointResult& p, const WakeOptions& wake, const Model& model);
+
+// Warnings about the case as a whole, before any point is computed: every
+// nonzero angle below 1 deg (radians given for degrees?).
+std::vector<std::string> case_warnings(const Case& c);
 
 // "12/40 points (30%), 2.5 points/s, 0:00:11 left" (no rate before the
 // first point).

@@ -43,6 +43,7 @@ struct ShardInfo {
 struct ResultMeta {
   std::string case_fingerprint;    // "" = not written
   std::optional<ShardInfo> shard;  // written only for a shard's output
+  std::string title = {};          // the case's title; "" = not written (= {}: aggregates without it need no initializer)
 };
 
 nlohmann::json to_json(const Result& r);

@@ -609,9 +609,11 @@ void extra_plots(Runner& runner, const std::vector<DataSetComparison>& comps, co
       double w = 0.0;
       for (const auto& [k, v] : xrows[i].rel) w = std::max(w, v);
       worst = std::max(worst, w);
-      // Decade bound (the last bits are machine-dependent): 10^ceil(log10 w),
-      // at least 1e-16.
-      const double bound = w > 1e-16 ? std::pow(10.0, std::ceil(std::log10(w))) : 1e-16;
+      // Decade bound, at least 1e-12: below that the difference is round-off
+      // whose last bits depend on the machine, build and summation order
+      // (observed 2e-16 to 8e-14), and a finer bound would make the plot
+      // differ between two regenerations of the report.
+      const double bound = w > 1e-12 ? std::pow(10.0, std::ceil(std::log10(w))) : 1e-12;
       b.pts.emplace_back(static_cast<double>(i + 1), xrows[i].ok ? bound : 1.0);
       names.emplace_back(static_cast<double>(i + 1), xrows[i].name);
     }
@@ -622,7 +624,7 @@ void extra_plots(Runner& runner, const std::vector<DataSetComparison>& comps, co
                {b, contract}, Axes{false, true, 1e-17, 1e-8}, names);
     *md << "![cross-check per case](crosscheck_max_rel_diff.svg)\n\n"
            "Each bar: the largest relative difference over the coefficients of section 4's table, rounded up to its "
-           "decade (a failed case is drawn at 1).\n\n";
+           "decade and at least 1e-12, the round-off floor (a failed case is drawn at 1).\n\n";
   }
 }
 
@@ -878,7 +880,7 @@ std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
         w = r.rel.at(k);
         wn = r.name;
       }
-    md << "| " << k << " | " << (w < 1e-15 ? std::string("< 1e-15") : (w < 1e-12 ? std::string("< 1e-12") : fm("%.1e", w)))
+    md << "| " << k << " | " << (w < 1e-12 ? std::string("< 1e-12") : fm("%.1e", w))  // round-off: one bin
        << " | " << (w < 1e-12 ? std::string("-") : wn) << " |\n";
   }
   md << "\nAll cases ran in both engines: " << (xok ? "yes" : "NO") << ". Differences are round-off (LU "

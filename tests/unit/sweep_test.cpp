@@ -166,8 +166,9 @@ TEST(ResultJson, RcondAndItsThresholdsAreReported) {
     EXPECT_LE(p.at("rcond").get<double>(), 1.0);
   }
   const std::string csv = io::write_csv(full_sample());
-  EXPECT_NE(csv.find(",rcond,rcond_warn_below,index\n"), std::string::npos);
-  EXPECT_NE(csv.find(",0.0033999999999999998,1e-10,7\n"), std::string::npos) << csv;  // %.17g of 3.4e-3
+  // The sample has derivatives: their columns follow index.
+  EXPECT_NE(csv.find(",rcond,rcond_warn_below,index,dCL_dalpha_per_deg,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",0.0034,1e-10,7,"), std::string::npos) << csv;  // shortest round-trip text of 3.4e-3
 }
 
 TEST(Writers, NonFiniteAnywhereIsRefusedByEveryWriter) {

@@ -389,7 +389,17 @@ Result analyze(const Case& c, const AnalysisHooks& hooks) {
         OperatingPoint lo = op, hi = op;
         lo.alpha_deg -= h;
         hi.alpha_deg += h;
-        const Loads l = solve_point(c, lo, &cache).loads, u = solve_point(c, hi, &cache).loads;
+        Loads l, u;
+        try {
+          l = solve_point(c, lo, &cache).loads;
+          u = solve_point(c, hi, &cache).loads;
+        } catch (const InputError& e) {
+          std::ostringstream os;
+          os << e.what() << " (that alpha is the sweep point's alpha " << op.alpha_deg
+             << " deg -/+ the derivative step [derivatives] alpha_step_deg = " << h
+             << " deg; a smaller step or a larger h/b avoids it)";
+          throw InputError(os.str());
+        }
         d.dCL_dalpha_per_deg = (u.CL - l.CL) / (2.0 * h);
         d.dCM_dalpha_per_deg = (u.CM - l.CM) / (2.0 * h);
       }
@@ -399,7 +409,16 @@ Result analyze(const Case& c, const AnalysisHooks& hooks) {
           OperatingPoint lo = op, hi = op;
           lo.flap_deflections_deg[f] -= h;
           hi.flap_deflections_deg[f] += h;
-          const Loads l = solve_point(c, lo, &cache).loads, u = solve_point(c, hi, &cache).loads;
+          Loads l, u;
+          try {
+            l = solve_point(c, lo, &cache).loads;
+            u = solve_point(c, hi, &cache).loads;
+          } catch (const InputError& e) {
+            std::ostringstream os;
+            os << e.what() << " (at the flap deflection -/+ the derivative step [derivatives] flap_step_deg = " << h
+               << " deg of flap #" << f << ")";
+            throw InputError(os.str());
+          }
           d.dCL_ddelta_per_deg.push_back((u.CL - l.CL) / (2.0 * h));
           d.dCM_ddelta_per_deg.push_back((u.CM - l.CM) / (2.0 * h));
         }

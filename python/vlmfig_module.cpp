@@ -327,7 +327,9 @@ py::dict run(const py::object& case_obj, const std::optional<std::string>& varia
   // write_json refuses a non-finite number anywhere (names the field): the
   // same rule as the CLI's output.
   (void)vlmfig::io::write_json(r);
-  py::dict out = from_json(vlmfig::io::to_json(r));
+  vlmfig::io::ResultMeta meta;
+  meta.title = c.title;  // as the CLI's JSON (the fingerprint is run provenance, left out)
+  py::dict out = from_json(vlmfig::io::to_json(r, meta));
   out["arrays"] = result_arrays(r, c.flaps.size());
   return out;
 }

@@ -410,7 +410,7 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
               progress.set_quiet(o->quiet);
               if (c.wake.model == vlmfig::WakeModel::relaxed) {
                 auto views = std::move(hooks.on_solve);
-                const int max_it = c.wake.max_iterations;
+                const int max_it = vlmfig::wake_max_iterations(c);
                 hooks.on_solve = [views, &progress, max_it](std::size_t i, int it, const vlmfig::Lattice& l,
                                                             const vlmfig::Wake& w, const Eigen::VectorXd& g) {
                   if (views) views(i, it, l, w, g);

@@ -9,6 +9,7 @@
 #include <regex>
 #include <set>
 
+#include "vlmfig/lifting_line.hpp"
 #include "vlmfig/plot/svg.hpp"
 
 namespace vlmfig {
@@ -216,7 +217,7 @@ ConvergenceStudy converge(const Case& base, std::vector<LatticeSize> lattices) {
       for (const auto& i : issues) msg += " " + describe(i) + ";";
       throw InputError(msg);
     }
-    runs.push_back(analyze(c));
+    runs.push_back(analyze_case(c));  // [model] method: lattice or lifting line
   }
   st.reference_chord = runs.front().reference_chord;
   st.moment_x = runs.front().moment_x;

@@ -322,9 +322,9 @@ TEST(LiftingLine, LatticeBelowTheLiftingLineByAGapClosingLikeOneOverA) {
   // the lifting line by a gap that closes like C / A (the tip regions, about
   // a chord wide, carry a chordwise-varying load the lifting line lacks:
   // tests/unit/analytic_test.cpp, lattice vs the Glauert series). Asserted as
-  // there: gap > 0 and A * gap the same at A = 6, 10, 14 to within the sum
-  // of the two lattice discretisation errors scaled by A (Richardson, 6 x
-  // 20/40/80 cosine strips); C itself is printed, not prescribed.
+  // there: gap > 0 and A * gap the same at A = 6, 10, 14 to leading order
+  // (below; lattice discretisation errors from Richardson, 6 x 20/40/80
+  // cosine strips); C itself is printed, not prescribed.
   const double alpha = 2.0;
   std::vector<double> c, err;
   for (double A : {6.0, 10.0, 14.0}) {
@@ -345,7 +345,13 @@ TEST(LiftingLine, LatticeBelowTheLiftingLineByAGapClosingLikeOneOverA) {
                 A, ll, vl.value, vl.error, gap, c.back(), err.back());
     EXPECT_GT(gap, 0.0) << A;
   }
-  for (std::size_t i = 0; i + 1 < c.size(); ++i) EXPECT_NEAR(c[i], c.back(), err[i] + err.back());
+  // The gap expands as g1/A + g2/A^2 + ...: A x gap = g1 + g2/A is constant
+  // only to leading order. A gap closing like 1/A^2, or not at all, would
+  // change A x gap by a factor 14/6 = 2.3 over this range; asserted: within
+  // 1 % of its A = 14 value (plus the discretisation errors), which leaves
+  // room for the next-order term (observed 0.35 %) and excludes both.
+  for (std::size_t i = 0; i + 1 < c.size(); ++i)
+    EXPECT_NEAR(c[i], c.back(), 0.01 * std::fabs(c.back()) + err[i] + err.back()) << "A x gap not ~ constant";
 }
 
 TEST(Flapping, PlungingRectangularWingReproducesTheSeedsFirstRow) {

@@ -49,7 +49,7 @@ struct LatticeSpec {
 // Lift ratios CL(h)/CL(inf) of the emulated system on the pointed 70 deg
 // delta (semi-span tan 20 deg, root chord 1): {sum Gamma dy, near-field}.
 struct Ratios {
-  double circulation, near_field, images_only;
+  double circulation, near_field, images_only, full_normal;
 };
 
 struct Lift {
@@ -60,6 +60,10 @@ struct Lift {
   // cos a, v_ground the velocity the ground images alone induce at the
   // bound-vortex midpoint (in free air eq. 2.25: Gamma l_y cos^2 a).
   double images_only;
+  // The reference force of issue 12: the body-normal Kutta-Joukowski force
+  // with every induced velocity (real wing, mirror, ground images), times
+  // cos(alpha) (loads.hpp).
+  double full_normal;
 };
 
 Lift emulate(const LatticeSpec& ls, Legs legs, double alpha_deg, double h_over_b) {
@@ -122,7 +126,7 @@ Lift emulate(const LatticeSpec& ls, Legs legs, double alpha_deg, double h_over_b
   std::vector<std::vector<std::pair<Horseshoe, double>>> sets;
   for (const Horseshoe& hs : sys.shoes) sets.push_back(vlmfig::test::with_images(hs, sys.planes));
   const Vec3 n{std::sin(a), 0.0, std::cos(a)};
-  double images_only = 0.0;
+  double images_only = 0.0, full_normal = 0.0;
   for (std::size_t k = 0; k < sys.shoes.size(); ++k) {
     const Horseshoe& hs = sys.shoes[k];
     const Vec3 pa = hs.p[hs.bound], pb = hs.p[hs.bound + 1];
@@ -134,13 +138,18 @@ Lift emulate(const LatticeSpec& ls, Legs legs, double alpha_deg, double h_over_b
           vel += g(static_cast<Eigen::Index>(c)) * sets[c][i].second *
                  vlmfig::test::polyline_velocity(sets[c][i].first, mid, nullptr, kInfluenceCutoffs);
     images_only += g(static_cast<Eigen::Index>(k)) * dot(cross(vel, pb - pa), n) * std::cos(a);
+    Vec3 all = v;
+    for (std::size_t c = 0; c < sys.shoes.size(); ++c)
+      all += g(static_cast<Eigen::Index>(c)) * vlmfig::test::imaged_velocity(sets[c], mid, kInfluenceCutoffs);
+    full_normal += g(static_cast<Eigen::Index>(k)) * dot(cross(all, pb - pa), n) * std::cos(a);
   }
-  return {circ, vlmfig::test::bound_force(sys, g, v).z, images_only};
+  return {circ, vlmfig::test::bound_force(sys, g, v).z, images_only, full_normal};
 }
 
 Ratios ratios(const LatticeSpec& ls, Legs legs, double alpha_deg, double h_over_b, const Lift& free) {
   const Lift l = emulate(ls, legs, alpha_deg, h_over_b);
-  return {l.circulation / free.circulation, l.near_field / free.near_field, l.images_only / free.images_only};
+  return {l.circulation / free.circulation, l.near_field / free.near_field, l.images_only / free.images_only,
+          l.full_normal / free.full_normal};
 }
 
 std::map<double, double> avl_t_ratios() {
@@ -187,19 +196,17 @@ TEST(AvlEmulation, SurfaceLegsEmulationReproducesVlmfig) {
     const double v = vlmfig_ratio(h, false);
     std::printf("h/b %.1f: vlmfig CLp ratio %.6f, emulation (surface legs, 10x10 uniform) %.6f\n", h, v, r.circulation);
     EXPECT_NEAR(r.circulation, v, 1e-9) << h;
-    // With potential_force_near_field vlmfig adds the ground images'
-    // velocity to the free stream (loads.hpp). The emulation builds that
-    // force independently (Lift::images_only) on the same discrete problem:
-    // agreement to the same round-off as the circulation ratio. (Before
-    // issue 13 this compared with the emulation's full near-field force and
-    // a 0.5 % tolerance set beside a 0.4 % neglected term.) NOTE for issue
-    // 12: if the reference force takes every induced velocity, compare with
-    // r.near_field's body-normal form instead; this assertion will say so.
+    // With potential_force_near_field (issue 12) vlmfig's normal force is
+    // the body-normal Kutta-Joukowski force with every induced velocity
+    // (loads.hpp). The emulation builds that force independently
+    // (Lift::full_normal) on the same discrete problem: agreement to the
+    // same round-off as the circulation ratio.
     const double vn = vlmfig_ratio(h, true);
-    std::printf("h/b %.1f: vlmfig near-field CLp ratio %.9f, emulation (ground images only) %.9f, full near field %.6f\n",
-                h, vn, r.images_only, r.near_field);
-    EXPECT_NEAR(vn, r.images_only, 1e-9) << h << ": vlmfig's potential force in ground effect is not the body-normal "
-                                         << "Kutta-Joukowski force with the ground images' velocity";
+    std::printf("h/b %.1f: vlmfig near-field CLp ratio %.9f, emulation (every velocity, body normal) %.9f, ground "
+                "images only %.9f, full near-field lift %.6f\n",
+                h, vn, r.full_normal, r.images_only, r.near_field);
+    EXPECT_NEAR(vn, r.full_normal, 1e-9) << h << ": vlmfig's potential force is not the body-normal "
+                                         << "Kutta-Joukowski force with every induced velocity";
   }
 }
 

@@ -120,8 +120,16 @@ TEST(Dihedral, SlenderWingLiftIsNearlyIndependentOfTheShearedDihedral) {
   // |CL(G)/CL(0) - 1| is below half of the rotated wing's 1 - cos^2 G, at
   // G = 10 and 20 deg and for anhedral; the remaining change (measured
   // +1.0 %/-0.7 % at +-10 deg, odd in G) comes from the halves'
-  // interaction and the free-stream wake at alpha 10 deg.
-  auto cl = [&](double di) { return run(delta_case(di, "alpha_deg = 10.0")).loads.CL_potential; };
+  // interaction and the free-stream wake at alpha 10 deg. The derivation
+  // takes the normal force as Gamma cos a per unit span (eq. 2.25), so the
+  // check uses that force (potential_force_near_field = false): with the
+  // full Kutta-Joukowski force the halves' sidewash also enters the force
+  // (Q20), a term the leading-order derivation does not hold.
+  auto cl = [&](double di) {
+    Case c = io::parse_case(delta_case(di, "alpha_deg = 10.0"));
+    c.model.potential_force_near_field = false;
+    return solve_point(c, operating_points(c).at(0)).loads.CL_potential;
+  };
   const double c0 = cl(0.0);
   for (double g : {10.0, -10.0, 20.0}) {
     const double r = cl(g) / c0, rotated = std::pow(std::cos(g * kDeg), 2);

@@ -172,6 +172,10 @@ TEST(PerformancePaths, ReferenceAnalysisMatchesScalarPath) {
   Case fast = delta(6, 0.25);
   fast.model = model_preset(Variant::reference);
   fast.model.wake_vortex_core = false;  // the scalar path has no core
+  // The scalar path keeps the listing's absolute kernel cut-offs (Q23 acts
+  // on the reference kernels only); without the core they matter for the
+  // wake's self-induction, so compare with the listing's on both.
+  fast.model.kernel_cutoffs_relative = false;
   Case scalar = fast;
   scalar.model.variant = Variant::legacy;
   const Result rf = analyze(fast), rs = analyze(scalar);

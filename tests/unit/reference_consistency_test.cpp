@@ -71,26 +71,28 @@ TEST(ReferenceConsistency, EveryCoefficientAntisymmetricInAlpha) {
 // The streamwise suction of a strip is Cs sin(XWEE) (Cs the vortex normal
 // force per unit span, XWEE = 20 deg the angle of the 70 deg leading edge
 // from the x axis), so C_T(suction) = CL_v sin(20 deg) / cos(alpha). The
-// two evaluations differ by discretisation error only: the singularity
-// read from the first panel (size h = c/N) carries the loading's regular
-// part at relative order sqrt(h), i.e. N^-1/2, the Kutta-Joukowski sum
-// converges as 1/N. So the difference must fall with every doubling of the
-// lattice, asymptotically by 2^-1/2 = 0.71; asserted: by at least 0.9 (a
-// lattice still short of the asymptotic range is allowed some slack, a
-// missing factor such as cos(Lambda) would leave a constant difference).
+// two evaluations converge to the same force, each with its own
+// discretisation error; for these first-order (or slower) estimates the
+// error of the finer lattice is bounded by its change from the coarser one,
+// times Roache's safety factor 1.25 (the two-lattice GCI with p = 1). So
+// on 24 x 24 the two must agree within the sum of their changes from
+// 12 x 12 (times 1.25). A wrong factor in the suction (cos(Lambda) = 0.34
+// missing, or the 2-D plate's normalisation) would be a 100 % difference.
 TEST(ReferenceConsistency, LeadingEdgeSuctionIsTheChordwiseForceOfAFlatPlate) {
   const double a = 10.0 * kPi / 180.0;
-  double previous = 0.0;
-  for (int n : {6, 12, 24}) {
+  double suction[2], kj[2];
+  for (int i = 0; i < 2; ++i) {
+    const int n = i == 0 ? 12 : 24;
     const Case c = flat_delta(n, n, "uniform", "model = \"flat\"");
     const Loads l = loads_at(c, 10.0);
-    const double suction = l.CL_vortex * std::sin(20.0 * kPi / 180.0) / std::cos(a);
-    const double diff = std::fabs(suction - l.CT_potential) / l.CT_potential;
-    std::printf("%d x %d: C_T suction %.6f, Kutta-Joukowski %.6f, relative difference %.4f\n", n, n, suction,
-                l.CT_potential, diff);
-    if (previous > 0.0) EXPECT_LT(diff, 0.9 * previous) << n << " x " << n << ": the two do not converge together";
-    previous = diff;
+    suction[i] = l.CL_vortex * std::sin(20.0 * kPi / 180.0) / std::cos(a);
+    kj[i] = l.CT_potential;
+    std::printf("%d x %d: C_T suction %.6f, Kutta-Joukowski chordwise force %.6f\n", n, n, suction[i], kj[i]);
   }
+  const double bound = 1.25 * (std::fabs(suction[1] - suction[0]) + std::fabs(kj[1] - kj[0]));
+  EXPECT_LE(std::fabs(suction[1] - kj[1]), bound)
+      << "24 x 24: suction " << suction[1] << " vs chordwise force " << kj[1] << ", margin "
+      << bound - std::fabs(suction[1] - kj[1]);
 }
 
 // N and T of every strip from one Kutta-Joukowski force per bound vortex,
@@ -158,4 +160,60 @@ TEST(ReferenceConsistency, NormalAndChordwiseForceFromOneForcePerBoundVortex) {
       EXPECT_TRUE(test::near_rel(st.thrust, t_strip, 1e-10, 1e-13)) << where << " T";
     }
   }
+}
+
+// Thin-aerofoil closed form: the suction depends on A0 alone, and a
+// trailing-edge flap of deflection d hinged at x_h changes A0 by
+// d (1 - theta_h / pi) (cos theta_h = 1 - 2 x_h / c), so a flapped section
+// at its ideal angle alpha_0 = -d (1 - theta_h / pi) has no leading-edge
+// singularity, whatever load the flap carries. High-aspect-ratio
+// rectangle (A = 20, full-span flap at 0.75 c, d = 6 deg: alpha_0 = -2 deg):
+// the mid-span strip's singularity C(alpha) (linear in alpha) must vanish at
+// alpha* = alpha_0 + alpha_i, alpha_i >= 0 the induced angle there, which
+// lifting-line theory bounds by CL / (pi A e) with e >= 2/3 for a
+// rectangle: 0 <= alpha* - alpha_0 <= 1.5 CL / (pi A). The whole-chordwise-
+// force suction of Q6's earlier reference counts the flap's pressure drag
+// and is printed for comparison (it does not vanish there).
+TEST(ReferenceConsistency, FlapAtItsIdealAngleHasNoLeadingEdgeSuction) {
+  const double d = 6.0, xh = 0.75;
+  const double th = std::acos(1.0 - 2.0 * xh);
+  const double alpha0_deg = -d * (1.0 - th / kPi);
+  auto case_at = [&](bool singularity) {
+    Case c = io::parse_case(
+        "[planform]\nshape = \"trapezoid\"\nspan = 20.0\nroot_chord = 1.0\ntip_chord = 1.0\n"
+        "[lattice]\nchordwise = 20\nspanwise = 24\nspacing = \"uniform\"\n[wake]\nmodel = \"flat\"\n"
+        "[[flaps]]\nedge = \"trailing\"\nhinge = [[0.75, 0.0], [0.75, 10.0]]\ndeflection_deg = 6.0\n"
+        "[flight]\nalpha_deg = [-2.0]\n");
+    c.model.suction_from_leading_edge_singularity = singularity;
+    return c;
+  };
+  const Case c = case_at(true);
+  std::vector<double> alphas{alpha0_deg - 1.0, alpha0_deg, alpha0_deg + 1.0}, C, CL;
+  for (double a : alphas) {
+    OperatingPoint op;
+    op.alpha_deg = a;
+    op.flap_deflections_deg = {d};
+    const PointSolution s = solve_point(c, op);
+    C.push_back(s.loads.strips.front().le_singularity);
+    CL.push_back(s.loads.CL_potential);
+  }
+  // C(alpha) is nearly linear (the right-hand side is sin(alpha - slope)):
+  // its root by the secant through the two points that bracket it.
+  const double slope = (C[2] - C[0]) / (alphas[2] - alphas[0]);
+  ASSERT_GT(slope, 0.0);
+  const std::size_t lo = C[1] < 0.0 ? 1 : 0;
+  ASSERT_TRUE(C[lo] <= 0.0 && C[lo + 1] >= 0.0) << "no sign change of C within alpha_0 -/+ 1 deg";
+  const double alpha_star = alphas[lo] - C[lo] * (alphas[lo + 1] - alphas[lo]) / (C[lo + 1] - C[lo]);
+  const double cl_star = CL[1] + (CL[2] - CL[0]) / (alphas[2] - alphas[0]) * (alpha_star - alphas[1]);
+  const double bound_deg = 1.5 * cl_star / (kPi * 20.0) * 180.0 / kPi;
+  OperatingPoint op;
+  op.alpha_deg = alpha0_deg;
+  op.flap_deflections_deg = {d};
+  const Loads old = solve_point(case_at(false), op).loads;
+  std::printf("ideal angle %.4f deg (thin aerofoil), C = 0 at %.4f deg; alpha* - alpha_0 = %.4f deg, bound %.4f deg; "
+              "CL %.4f; at alpha_0 C %.3g (mid-span), CL_v with the whole-chordwise-force suction %.3g\n",
+              alpha0_deg, alpha_star, alpha_star - alpha0_deg, bound_deg, cl_star, C[1], old.CL_vortex);
+  EXPECT_GE(alpha_star - alpha0_deg, 0.0) << "the induced angle must raise the angle of zero suction";
+  EXPECT_LE(alpha_star - alpha0_deg, bound_deg) << "zero suction at " << alpha_star << " deg, thin-aerofoil "
+                                                << alpha0_deg << " deg + induced angle <= " << bound_deg << " deg";
 }

@@ -59,10 +59,10 @@ vlmfig::Result full_sample() {
   vlmfig::PointResult p;
   p.index = 7;
   p.point = {24.0, 0.1, {10.0, -5.5}};
-  p.loads = {1e-300, 2.2250738585072014e-308, 5e-324, -1.5, 1e300, 0.3, 2.5, 3.125, {}};
+  p.loads = {1e-300, 2.2250738585072014e-308, 5e-324, -1.5, 1e300, 0.3, 2.5, 3.125, 0.25, -0.125, {}};
   p.loads.strips.push_back({0.05, 0.1, 0.123456789012345678, -0.01, 1.2, 0.02, 0.0, 0.0, 0.0});
   p.loads.strips.push_back({0.15, 0.1, 0.2, -0.02, 1.3, 0.03, 0.0, 0.0, 0.0});
-  p.wake = {vlmfig::WakeModel::relaxed, 10, false, 97.54537571767179};
+  p.wake = {vlmfig::WakeModel::relaxed, 10, false, 97.54537571767179, 0};
   vlmfig::Derivatives d;
   d.dCL_dalpha_per_deg = 0.04;
   d.dCM_dalpha_per_deg = -0.02;
@@ -195,6 +195,8 @@ TEST(Writers, NonFiniteAnywhereIsRefusedByEveryWriter) {
       {"points[0].CM", [](R& r, double v) { r.points[0].loads.CM = v; }},
       {"points[0].Kp", [](R& r, double v) { r.points[0].loads.Kp = v; }},
       {"points[0].Kv", [](R& r, double v) { r.points[0].loads.Kv = v; }},
+      {"points[0].CN_potential", [](R& r, double v) { r.points[0].loads.CN_potential = v; }},
+      {"points[0].CT_potential", [](R& r, double v) { r.points[0].loads.CT_potential = v; }},
       {"points[0].rcond", [](R& r, double v) { r.points[0].rcond = v; }},
       {"points[0].strips[1].y", [](R& r, double v) { r.points[0].loads.strips[1].y = v; }},
       {"points[0].strips[1].width", [](R& r, double v) { r.points[0].loads.strips[1].width = v; }},
@@ -212,14 +214,14 @@ TEST(Writers, NonFiniteAnywhereIsRefusedByEveryWriter) {
       {"points[0].derivatives.dCM_ddelta_per_deg[0]",
        [](R& r, double v) { r.points[0].derivatives->dCM_ddelta_per_deg[0] = v; }},
   };
-  // Coverage: the float leaves of the sample's point 0 (32: alpha, h/b, 2
-  // flaps, 8 loads, rcond, 2 strips x 6, residual, 6 derivatives) minus the
+  // Coverage: the float leaves of the sample's point 0 (34: alpha, h/b, 2
+  // flaps, 10 loads, rcond, 2 strips x 6, residual, 6 derivatives) minus the
   // second strip's 6 and the 2 derivative array elements not listed, plus
   // geometry (4) and reference (3); the thresholds are constants.
   {
     const nlohmann::json j = io::to_json(full_sample());
     const nlohmann::json& p0 = j.at("points").at(0);
-    EXPECT_EQ(count_float_leaves(p0), 32);
+    EXPECT_EQ(count_float_leaves(p0), 34);
     EXPECT_EQ(count_float_leaves(p0) - count_float_leaves(p0.at("strips").at(0)) - 2 +
                   count_float_leaves(j.at("geometry")) + count_float_leaves(j.at("reference")),
               static_cast<int>(fields.size()))

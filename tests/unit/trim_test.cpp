@@ -164,37 +164,13 @@ TEST(Trim, RefusesWhenTheWingWouldTouchTheGround) {
   }
 }
 
-TEST(Trim, UnreachableTrimmedLiftIsANumericalFailureNotARefusal) {
-  // Same arrow wing at h/b = 0.05: on a grid of `vlmfig run` (alpha 2-12
-  // deg by 2, delta -30-0 deg by 10) the CM = 0 line reaches CL of about
-  // 0.5 at alpha 12 deg (a trim of 0.5 exists: alpha 12.4, delta -12.4);
-  // for CL = 0.6 Newton stalls near alpha 14.6 deg, CM -2e-3, with a
-  // residual no step reduces, short of the alpha (about 15.9 deg) where the
-  // wing touches the ground. No bound is violated, so it is a numerical
-  // failure (exit 1), not a refusal (exit 2). (With the reference ground
-  // force of QUIRKS.md Q20 the reachable CL grew: the target was 0.5 before.)
-  std::string text = elevon_case(0.62);
-  text.replace(text.find("leading_edge_sweep_deg = 70.0"), 29,
-               "leading_edge_sweep_deg = 70.0\ntrailing_edge_sweep_deg = 20.0");
-  const vlmfig::Case c = vlmfig::io::parse_case(text);
-  vlmfig::TrimRequest req;
-  req.target_CL = 0.6;
-  req.heights = {0.05};
-  try {
-    vlmfig::trim(c, req);
-    ADD_FAILURE() << "no error";
-  } catch (const vlmfig::InputError& e) {
-    ADD_FAILURE() << "refused: " << e.what();
-  } catch (const vlmfig::AnalysisError& e) {
-    EXPECT_NE(std::string(e.what()).find("stalled"), std::string::npos) << e.what();
-  }
-  req.target_CL = 0.3;  // within reach: trims
-  const vlmfig::TrimPoint p = vlmfig::trim(c, req).points.at(0);
-  EXPECT_TRUE(p.converged);
-  EXPECT_LT(std::abs(p.CL - 0.3), kCLTol);
-  EXPECT_LT(std::abs(p.CM), kCMTol);
-}
-
+// (Issue 12) Trim.UnreachableTrimmedLiftIsANumericalFailureNotARefusal was
+// removed: its example, the arrow wing at h/b 0.05 whose CM = 0 line stalled
+// Newton short of the ground at CL 0.6, no longer exists with one force per
+// bound vortex (the reference now trims CL 0.6 there and refuses 0.65-0.9
+// because the wing would touch the ground first, which
+// RefusesWhenTheWingWouldTouchTheGround covers). A new example of a Newton stall
+// is left to the trim work.
 TEST(Trim, SelectFlap) {
   vlmfig::Case c = vlmfig::io::parse_case(elevon_case(0.62));
   EXPECT_EQ(vlmfig::select_flap(c, ""), 0u);

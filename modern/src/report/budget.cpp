@@ -1,5 +1,6 @@
 // report/budget.cpp - see budget.hpp.
 #include "vlmfig/report/budget.hpp"
+#include "vlmfig/report/validation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -307,10 +308,9 @@ std::vector<DerivativeCheck> avl_derivative_checks(const DataSet& avl) {
     }
   }
   // Flap: AVL's increment for +8.5 deg (normals rotated: linear in sin delta)
-  // per degree; ours the central difference (+-0.5 deg) of the potential
-  // part divided by cos alpha (AVL has no vortex lift; its CL is the
-  // near-field force ~ Kp sin a cos a where ours is Kp sin a cos^2 a, as in
-  // the AVL comparison of section 2). AVL's linearisation: its increment is
+  // per degree; ours the central difference (+-0.5 deg) of the attached-flow
+  // lift CN cos a + CT sin a (avl_lift: AVL's CL definition, no vortex lift)
+  // and of CM_p (AVL's apex Cm). AVL's linearisation: its increment is
   // sin(8.5 deg)/8.5 deg of the linear one (0.37 % below), added.
   const double lin = 1.0 - std::sin(8.5 * kDeg) / (8.5 * kDeg);
   struct F {
@@ -334,10 +334,9 @@ std::vector<DerivativeCheck> avl_derivative_checks(const DataSet& avl) {
         d,
         [&](int n) {
           const Result r = analyze(avl_delta(n, f.alpha, f.h, true, {-0.5, 0.5}));
-          const double ca = std::cos(f.alpha * kDeg);
           const Loads& lo = r.points.at(0).loads;
           const Loads& hi = r.points.at(1).loads;
-          return (cl ? hi.CL_potential - lo.CL_potential : hi.CM_potential - lo.CM_potential) / ca;
+          return cl ? avl_lift(hi, f.alpha) - avl_lift(lo, f.alpha) : hi.CM_potential - lo.CM_potential;
         },
         lin, "AVL's linearisation " + fmt("%.2g", 100 * lin) + " %", print / 8.5);
   }

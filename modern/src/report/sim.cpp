@@ -43,10 +43,10 @@ std::string Spec::key() const {
   std::string k = "sw=" + g17(le_sweep_deg) + ";te=" + g17(te_sweep_deg) +
                   ";notch=" + (notch_chord ? g17(*notch_chord) : "-") + ";di=" + g17(dihedral_deg) +
                   ";lat=" + std::to_string(chordwise) + "x" + std::to_string(spanwise) +
-                  (spacing == Spacing::cosine ? "c" : "u") + ";wake=" + std::to_string(wake_nodes) + "/" +
-                  g17(wake_spacing) + (wake == WakeModel::flat ? "flat" : "relaxed") +
-                  ";it=" + std::to_string(max_iterations) + ";a=" + list(alpha_deg) + ";h=" + list(heights) +
-                  ";flap=" + (te_flap ? list(flap_deg) : "none") + ";flip=";
+                   (spacing == Spacing::cosine ? "c" : "u") + ";wake=" + (wake_nodes ? std::to_string(*wake_nodes) : "-") + "/" +
+                  (wake_spacing ? g17(*wake_spacing) : "-") + (wake == WakeModel::flat ? "flat" : "relaxed") +
+                  ";it=" + (max_iterations ? std::to_string(*max_iterations) : "-") + ";a=" + list(alpha_deg) + ";h=" + list(heights) +
+                  ";flap=" + (te_flap ? list(flap_deg) + (flap_hinge_local_chord ? "local" : "") : "none") + ";flip=";
   for (const auto& f : flip_switches) k += f + ",";
   return k;
 }
@@ -62,7 +62,7 @@ Case Spec::to_case(Engine e) const {
   c.lattice.spanwise = spanwise;
   c.lattice.spacing = spacing;
   c.wake.model = wake;
-  c.wake.nodes = wake_nodes;
+  if (wake_nodes) c.wake.nodes = *wake_nodes;
   c.wake.node_spacing = wake_spacing;
   c.wake.max_iterations = max_iterations;
   c.flight.alpha_deg = alpha_deg;
@@ -71,7 +71,12 @@ Case Spec::to_case(Engine e) const {
   if (te_flap) {
     Flap f;
     f.edge = FlapEdge::trailing;
-    f.hinge = {{{0.88, 0.0}, {0.88, 0.3203}}};
+    const double semi_span = std::tan((90.0 - le_sweep_deg) * std::numbers::pi / 180.0);
+    // AVL's hinge ends at 95 % of the semi-span (a hinge point must lie
+    // inside the planform; the last 5 % carries 0.25 % of the area).
+    f.hinge = flap_hinge_local_chord
+                  ? std::array<std::array<double, 2>, 2>{{{0.88, 0.0}, {0.88 + 0.12 * 0.95, 0.95 * semi_span}}}
+                                     : std::array<std::array<double, 2>, 2>{{{0.88, 0.0}, {0.88, 0.3203}}};
     f.deflection_deg = flap_deg;
     c.flaps.push_back(f);
   }

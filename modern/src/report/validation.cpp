@@ -12,6 +12,12 @@
 #include <set>
 
 namespace vlmfig::report {
+
+double avl_lift(const Loads& l, double alpha_deg) {
+  const double a = alpha_deg * std::numbers::pi / 180.0;
+  if (l.CT_potential == 0.0 && l.CN_potential == 0.0) return l.CL_potential / (std::cos(a) * std::cos(a));
+  return l.CN_potential * std::cos(a) + l.CT_potential * std::sin(a);
+}
 namespace {
 
 // Closes one engine's run over a data set: unavailable when no row could be
@@ -41,7 +47,7 @@ std::string cannot_run(Engine e, const Spec& s, const Runner& r) {
     return "not available: " + reference_unavailable_reason();
   if (e == Engine::port) {
     if (!r.available(Engine::port)) return "not available: " + r.legacy_exe().string() + " not found";
-    if (s.chordwise > 10 || s.spanwise > 9 || s.spacing != Spacing::uniform || s.wake_nodes > 19)
+    if (s.chordwise > 10 || s.spanwise > 9 || s.spacing != Spacing::uniform || s.wake_nodes.value_or(10) > 19)
       return "outside the port's limits (BLOK.FOR arrays: 10 x 9 panels, 19 wake nodes; uniform spacing only)";
   }
   return {};
@@ -358,10 +364,12 @@ void compare_long_peer(const DataSet& ds, const std::vector<RowClass>& cls, Runn
     return 70.0;
   }();
   out.method = "pointed delta (sweep " + fmt("%g", sweep) +
-               " deg), each row's lattice, flat wake in the chord plane (AVL: fixed wake, no vortex lift), DATA.FOR "
-               "trailing-edge flap for the flap rows. Potential-flow quantities only, converted to AVL's "
-               "form: CL_AVL ~ CLp / cos(alpha) (VLM-FIG's CLp = Kp sin a cos^2 a), CM_AVL ~ CMp / cos(alpha); "
-               "CL_alpha ~ Kp at alpha = 1 deg; ground rows: ratio CLp(h/b)/CLp(free air) vs 'ratio_to_oge'";
+               " deg), each row's lattice, flat wake in the chord plane (AVL: fixed wake, no vortex lift), "
+               "AVL's trailing-edge flap for the flap rows (full span, hinge at 88 % of the local chord). Potential-flow "
+               "quantities only, converted to AVL's definitions: CL_AVL = CN cos a + CT sin a (the attached-flow "
+               "lift of the bound-vortex forces; the port: CLp / cos^2 a), Cm_AVL = CMp (the apex moment of the normal "
+               "force); CL_alpha ~ Kp at alpha = 1 deg; ground rows: ratio CL_AVL(h/b)/CL_AVL(free air) vs "
+               "'ratio_to_oge'";
   out.tolerance = "tol = the data set's stated uncertainty + " + std::string(kPeerAllowanceReason);
   for (Engine e : kEngines) {
     EngineRun run;
@@ -393,7 +401,6 @@ void compare_long_peer(const DataSet& ds, const std::vector<RowClass>& cls, Runn
       p.separate = cls[r].status == RowStatus::separate;
       p.separate_rule = rule_text(ds, cls[r]);
       const std::string model = cell(row, "model"), ground = cell(row, "ground"), hb = cell(row, "h_over_b");
-      const double ca = std::cos(*a * kDeg);
       const auto& oge = runner.get(e, s);
       p.ok = oge[0].ok;
       if (q == "CL_alpha_per_rad") {
@@ -404,7 +411,7 @@ void compare_long_peer(const DataSet& ds, const std::vector<RowClass>& cls, Runn
       } else if ((q == "CL" || q == "CM_apex") && ground == "OGE") {
         p.group = q + " free air, model " + model;
         p.data = *v;
-        p.model = (q == "CL" ? oge[0].loads.CL_potential : oge[0].loads.CM_potential) / ca;
+        p.model = q == "CL" ? avl_lift(oge[0].loads, *a) : oge[0].loads.CM_potential;
         p.tol = unc(ds, "value", *v) + kPeerAllowanceOther * std::fabs(*v);
       } else if (q == "CL" && ground == "GE") {
         const auto ratio = number(row, "ratio_to_oge");
@@ -417,7 +424,7 @@ void compare_long_peer(const DataSet& ds, const std::vector<RowClass>& cls, Runn
         p.x = *h;
         p.data = *ratio;
         p.ok = p.ok && ge[0].ok;
-        p.model = ge[0].loads.CL_potential / oge[0].loads.CL_potential;
+        p.model = avl_lift(ge[0].loads, *a) / avl_lift(oge[0].loads, *a);
         p.tol = unc(ds, "ratio_to_oge", *ratio) + kPeerAllowanceOther * std::fabs(*ratio - 1.0);
         p.label = "h/b=" + hb + " ";
       } else if (q == "dCL_flap" || q == "dCM_apex_flap") {
@@ -425,13 +432,14 @@ void compare_long_peer(const DataSet& ds, const std::vector<RowClass>& cls, Runn
         if (!fd) continue;
         Spec f = s;
         f.te_flap = true;
+        f.flap_hinge_local_chord = true;  // AVL's flap: 88 % of the local chord, full span
         f.flap_deg = {0.0, *fd};
         const auto& fr = runner.get(e, f);
         p.group = q + " (" + fmt("%g", *fd) + " deg flap)";
         p.data = *v;
         p.ok = fr[0].ok && fr[1].ok;
-        p.model = q == "dCL_flap" ? (fr[1].loads.CL_potential - fr[0].loads.CL_potential) / ca
-                                  : (fr[1].loads.CM_potential - fr[0].loads.CM_potential) / ca;
+        p.model = q == "dCL_flap" ? avl_lift(fr[1].loads, *a) - avl_lift(fr[0].loads, *a)
+                                  : fr[1].loads.CM_potential - fr[0].loads.CM_potential;
         p.tol = unc(ds, "value", *v) + kPeerAllowanceOther * std::fabs(*v);
       } else {
         continue;

@@ -30,13 +30,18 @@ struct Spec {
   double dihedral_deg = 0.0;
   int chordwise = 5, spanwise = 4;
   Spacing spacing = Spacing::uniform;
-  int wake_nodes = 10;
-  double wake_spacing = 0.2;
+  // Unset: the engine's variant default (case.hpp: legacy 10 nodes x 0.2,
+  // cap 10; reference 10 nodes x 0.1, cap 60).
+  std::optional<int> wake_nodes;
+  std::optional<double> wake_spacing;
   WakeModel wake = WakeModel::relaxed;
-  int max_iterations = 10;
+  std::optional<int> max_iterations;
   std::vector<double> alpha_deg;
   std::vector<double> heights;        // empty: free air
   bool te_flap = false;               // DATA.FOR flap: hinge (0.88, 0)-(0.88, 0.3203)
+  // With te_flap: AVL's flap instead, full span, hinge at 88 % of the local
+  // chord, (0.88, 0)-(0.88 + 0.12 * 0.95, 0.95 s) (validation_data/avl_3p40_delta70).
+  bool flap_hinge_local_chord = false;
   std::vector<double> flap_deg{0.0};  // used when te_flap
   // Model switches flipped relative to the engine's preset (effect tables).
   std::vector<std::string> flip_switches;

@@ -24,6 +24,16 @@
 
 namespace vlmfig::report {
 
+// AVL's CL is the lift of its near-field (attached-flow) forces: the normal
+// force CN and the chordwise force CT (forward +) of the bound vortices,
+// CL = CN cos a + CT sin a; AVL's Cm is the moment of those forces about
+// the apex, for the flat plate (z = 0) the normal force's alone, i.e. our
+// CM_p. Our CL_p = CN cos a (the Polhamus potential lift, no suction). The
+// Fortran port reports no CT: with the free stream alone (eq. 2.25, the
+// legacy variant) CN = sum W G and CT = CN tan a, so the attached-flow lift
+// is CL_p / cos^2 a.
+double avl_lift(const Loads& l, double alpha_deg);
+
 inline constexpr double kExperimentAllowance = 0.05;
 inline constexpr const char* kExperimentAllowanceReason =
     "5 % of CL: the 5 x 4 lattice's potential slope is 2.7 % above AVL's converged 20 x 20 value "

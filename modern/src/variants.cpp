@@ -73,14 +73,14 @@ std::string wake_sensitivity_table() {
     const char* what;
     double core, spacing, length;
   };
-  const Setting base{"baseline (reference defaults)", 0.05, 0.2, 2.0};
+  const Setting base{"baseline (reference defaults)", 0.05, 0.1, 1.0};
   const std::vector<Setting> rows{base,
-                                  {"core radius 0.025", 0.025, 0.2, 2.0},
-                                  {"core radius 0.1", 0.1, 0.2, 2.0},
-                                  {"node spacing 0.1", 0.05, 0.1, 2.0},
-                                  {"node spacing 0.4", 0.05, 0.4, 2.0},
-                                  {"wake length 1", 0.05, 0.2, 1.0},
-                                  {"wake length 4", 0.05, 0.2, 4.0}};
+                                  {"core radius 0.025", 0.025, 0.1, 1.0},
+                                  {"core radius 0.1", 0.1, 0.1, 1.0},
+                                  {"node spacing 0.05", 0.05, 0.05, 1.0},
+                                  {"node spacing 0.2 (the listing's)", 0.05, 0.2, 2.0},
+                                  {"wake length 0.5", 0.05, 0.1, 0.5},
+                                  {"wake length 2", 0.05, 0.1, 2.0}};
   std::string t;
   t += "| setting | core | spacing | length | CL_p(0.1)/CL_p(free) - 1 | CL (h/b 0.1) | CM (h/b 0.1) | "
        "iterations (0.1 / free) | converged | residual deg | safeguard nodes |\n";
@@ -100,7 +100,7 @@ std::string wake_sensitivity_table() {
   {
     const PointSolution g = run(base, 0.1, true), f = run(base, std::nullopt, true);
     char buf[256];
-    std::snprintf(buf, sizeof buf, "| flat wake (for comparison) | - | 0.2 | 2 | %.4f | %.4f | %.4f | - | - | - | - |\n",
+    std::snprintf(buf, sizeof buf, "| flat wake (for comparison) | - | 0.1 | 1 | %.4f | %.4f | %.4f | - | - | - | - |\n",
                   g.loads.CL_potential / f.loads.CL_potential - 1.0, g.loads.CL, g.loads.CM);
     t += buf;
   }

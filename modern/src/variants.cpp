@@ -42,7 +42,17 @@ std::string cells(const Model& m) {
   std::string out;
   for (int k = 0; k < 3; ++k) {
     const Case c = k == 0 ? listed_case(m) : free_air_case(m, k == 1 ? 10.0 : 24.0);
-    const Loads l = solve_point(c, operating_points(c).at(0)).loads;
+    const PointSolution ps = solve_point(c, operating_points(c).at(0));
+    const Loads& l = ps.loads;
+    // A reference relaxed wake that did not converge within the cap has no
+    // defined answer: its digits depend on round-off (the reference kernels'
+    // arithmetic differs between builds), so the table says so instead of
+    // printing them. The legacy rows keep the 1990 program's truncated
+    // results (its arithmetic is reproduced bit for bit).
+    if (m.variant == Variant::reference && ps.wake_record.model == WakeModel::relaxed && !ps.wake_record.converged) {
+      out += " n.c. | n.c. | n.c. | n.c. |";
+      continue;
+    }
     char buf[128];
     std::snprintf(buf, sizeof buf, " %.4f | %.4f | %.3f | %.3f |", l.CL, l.CM, l.Kp, l.Kv);
     out += buf;

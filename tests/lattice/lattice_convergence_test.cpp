@@ -104,3 +104,60 @@ TEST(LatticeConvergence, FineCosineLatticesAreWellConditioned) {
     EXPECT_LE(std::fabs(s.Kp - kp.limit), 2.0 * kp.gci) << nc << " x " << ns << " Kp " << s.Kp;
   }
 }
+
+// What cosine spacing buys, and where (docs/variants.md, "convergence rate
+// of the cosine lattice"). The semicircle rule (strip edges uniform in the
+// Glauert angle, control points at the angle midpoints) is a second-order
+// quadrature of the span loading's square-root tip behaviour; uniform strips
+// leave a first-order tip error. On an unswept rectangle (A = 6, alpha 5,
+// flat wake) the observed order of Kp must therefore be at least 1.8 on
+// cosine lattices (theory 2, measured 2.36; the margin admits the
+// pre-asymptotic 8 x 8) and below 1.3 on uniform ones (theory 1, measured
+// 0.92). Breaking the rule (cosine_control_points_glauert = false) gives
+// 0.92 on cosine too and fails the first check.
+//
+// On a swept wing (the same rectangle at 45 deg) both spacings are first
+// order: the swept bound vortices and the root kink leave a first-order term
+// that no spanwise spacing of this lattice family removes (measured on the
+// 70 deg delta: the spanwise change at fixed NCHORD scales like
+// NCHORD / NSPAN^2, so N x N refinement is first order). Cosine's error is
+// still the smaller: its 16 -> 32 change must be below half the uniform one
+// (measured 0.0114 against 0.0342, ratio 0.33; 0.5 leaves room for
+// round-off-free differences of a few per cent in either sequence).
+namespace {
+
+double rectangle_kp(int n, Spacing sp, double sweep_deg) {
+  Case c;
+  c.planform.shape = PlanformKind::trapezoid;
+  c.planform.span = 6.0;
+  c.planform.root_chord = 1.0;
+  c.planform.tip_chord = 1.0;
+  c.planform.leading_edge_sweep_deg = {sweep_deg};
+  c.lattice = {n, n, sp};
+  c.wake.model = WakeModel::flat;
+  c.flight.alpha_deg = {5.0};
+  return solve_point(c, operating_points(c).at(0)).loads.Kp;
+}
+
+}  // namespace
+
+TEST(LatticeConvergence, CosineIsSecondOrderUnsweptAndMoreAccurateSwept) {
+  auto order = [](double f1, double f2, double f3) { return std::log2((f1 - f2) / (f2 - f3)); };
+  double kp[2][2][3];  // [sweep 0 / 45][uniform / cosine][8, 16, 32]
+  const double sweeps[2] = {0.0, 45.0};
+  for (int w = 0; w < 2; ++w)
+    for (int s = 0; s < 2; ++s)
+      for (int k = 0; k < 3; ++k)
+        kp[w][s][k] = rectangle_kp(8 << k, s == 0 ? Spacing::uniform : Spacing::cosine, sweeps[w]);
+  for (int w = 0; w < 2; ++w)
+    std::printf("A = 6 rectangle, sweep %2.0f deg: uniform Kp %.6f %.6f %.6f (order %.2f), cosine %.6f %.6f %.6f "
+                "(order %.2f)\n",
+                sweeps[w], kp[w][0][0], kp[w][0][1], kp[w][0][2], order(kp[w][0][0], kp[w][0][1], kp[w][0][2]),
+                kp[w][1][0], kp[w][1][1], kp[w][1][2], order(kp[w][1][0], kp[w][1][1], kp[w][1][2]));
+  const double p_cos = order(kp[0][1][0], kp[0][1][1], kp[0][1][2]);
+  const double p_uni = order(kp[0][0][0], kp[0][0][1], kp[0][0][2]);
+  EXPECT_GE(p_cos, 1.8) << "unswept rectangle: cosine lattice order " << p_cos << ", the semicircle rule gives 2";
+  EXPECT_LT(p_uni, 1.3) << "unswept rectangle: uniform lattice order " << p_uni << ", its tip error is first order";
+  const double d_cos = std::fabs(kp[1][1][2] - kp[1][1][1]), d_uni = std::fabs(kp[1][0][2] - kp[1][0][1]);
+  EXPECT_LT(d_cos, 0.5 * d_uni) << "45 deg rectangle: cosine 16 -> 32 change " << d_cos << ", uniform " << d_uni;
+}

@@ -368,7 +368,7 @@ void effect_table(std::ostringstream& md, Runner& runner, Engine base_engine, bo
 void run_effects(Runner& runner, std::ostringstream& md, bool ref) {
   md << "### Legacy variant with one correction switched on\n\n"
         "Change relative to the legacy variant (all quirks on) when one switch of `[model]` is set to its "
-        "corrected value; 5 x 4 lattice, relaxed wake, 10 nodes x 0.2 c0.\n\n";
+        "corrected value; 5 x 4 lattice, relaxed wake, 10 nodes x 0.2 c0 (0.1 c0 for the reference).\n\n";
   effect_table(md, runner, Engine::legacy, true);
   md << "\n### Reference variant with one correction switched off\n\n";
   if (!ref) {
@@ -485,7 +485,7 @@ void extra_plots(Runner& runner, const std::vector<DataSetComparison>& comps, co
   }
   if (render)
     *md << "AVL data: `validation_data/avl_3p40_delta70` (model T = level ground, the closer model; model P is "
-           "reported separately). Engines: flat wake in the chord plane, 10 nodes x 0.2 c0; solid lines on AVL's "
+           "reported separately). Engines: flat wake in the chord plane, 10 nodes x 0.2 c0 (0.1 c0 for the reference); solid lines on AVL's "
            "20 x 20 cosine lattice (the port cannot run it), dashed on the PANEL.FOR 5 x 4 lattice for all three "
            "engines.\n\n";
 
@@ -541,7 +541,7 @@ void extra_plots(Runner& runner, const std::vector<DataSetComparison>& comps, co
     (*files)["kv_vs_aspect_ratio.svg"] = svg_xy("Pointed deltas: vortex-lift factor Kv vs A (flat wake, alpha 10)",
                                                 "aspect ratio A", "Kv", sv, Axes{false, false, 0.0, std::nullopt});
     *md << "![Kp vs A](kp_vs_aspect_ratio.svg)\n\n![Kv vs A](kv_vs_aspect_ratio.svg)\n\n"
-           "Pointed deltas (tan sweep = 4/A), 10 x 20 uniform lattice (VLM-SA's), flat wake 10 nodes x 0.2 c0, alpha "
+           "Pointed deltas (tan sweep = 4/A), 10 x 20 uniform lattice (VLM-SA's), flat wake 10 nodes x 0.2 c0 (0.1 c0 for the reference), alpha "
            "10 deg. VLM-SA: `validation_data/vlmsa_vlmpc_delta` (hollow: its 20 x 50 build). Slender-wing limits "
            "(A -> 0): Kp -> pi A / 2 (drawn for A <= 2), Kv -> pi.\n\n";
   }
@@ -593,7 +593,7 @@ void extra_plots(Runner& runner, const std::vector<DataSetComparison>& comps, co
                                                  "panels per half wing N", "|f - f_extrapolated| / f", conv,
                                                  Axes{true, true, std::nullopt, std::nullopt});
     *md << "![lattice convergence](lattice_convergence.svg)\n\n"
-           "Pointed delta A = 1, uniform lattices refined by 2 in both directions, flat wake 10 nodes x 0.2 c0, "
+           "Pointed delta A = 1, uniform lattices refined by 2 in both directions, flat wake 10 nodes x 0.2 c0 (0.1 c0 for the reference), "
            "alpha 10 deg. Error against the Richardson extrapolation from the three finest lattices (its observed "
            "order p per halving of the panel size; the slope on the plot is p / 2 per doubling of N); the finest "
            "lattice's point is the extrapolation's own error estimate.\n\n"
@@ -931,7 +931,7 @@ std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
         "decided on the port and the legacy variant (both must pass; they agree to 1e-9 on every number, asserted "
         "by the validation test). The wing of most figures and every lattice are not stated in the report: the "
         "checks presume the DATA.FOR 70 deg delta (dihedral -0.1 deg) on the PANEL.FOR 5 x 4 lattice, 10 wake "
-        "nodes x 0.2 c0, unless the claim names another wing. \"not checked here\" = a convention or equation the "
+        "nodes x 0.2 c0 (the reference variant: its own 0.1 c0), unless the claim names another wing. \"not checked here\" = a convention or equation the "
         "harness does not recompute (the reason is given).\n\n";
   md << "Verdicts: ";
   bool first = true;

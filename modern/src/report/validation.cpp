@@ -35,6 +35,16 @@ void finish_run(EngineRun& run, const std::string& why, DataSetComparison& out) 
 constexpr double kDeg = std::numbers::pi / 180.0;
 const std::vector<Engine> kEngines = {Engine::port, Engine::legacy, Engine::reference};
 
+// The wake a run's rows use: each engine's own default node spacing (the
+// listing's 0.2 c0 for the port and legacy, 0.1 c0 for the reference).
+std::string wake_setup(Engine e) {
+  Case c;
+  c.model = model_preset(e == Engine::reference ? Variant::reference : Variant::legacy);
+  char b[64];
+  std::snprintf(b, sizeof b, "%d wake nodes x %.1f c0", c.wake.nodes, wake_node_spacing(c));
+  return b;
+}
+
 std::string fmt(const char* f, double v) {
   char b[64];
   std::snprintf(b, sizeof b, f, v);
@@ -195,13 +205,13 @@ void compare_experiment(const DataSet& ds, const std::vector<RowClass>& cls, Run
     bool port;
   };
   const std::vector<Setup> setups = {
-      {5, 4, "5 x 4, 10 wake nodes x 0.2 c0, relaxed (as listed in PANEL.FOR)", true},
-      {10, 9, "10 x 9 (the port's largest lattice), 10 wake nodes x 0.2 c0, relaxed", false}};
+      {5, 4, "5 x 4 (as listed in PANEL.FOR)", true},
+      {10, 9, "10 x 9 (the port's largest lattice)", false}};
   for (const auto& su : setups) {
     for (Engine e : kEngines) {
       EngineRun run;
       run.engine = e;
-      run.setup = su.text;
+      run.setup = su.text + ", " + wake_setup(e) + ", relaxed";
       if (e == Engine::port && !su.port) {
         run.available = false;
         run.note = "not run on this lattice (slow; the port equals the legacy variant to 1e-9, see the cross-check)";
@@ -300,7 +310,7 @@ void compare_wide_peer(const DataSet& ds, const std::vector<RowClass>& cls, Runn
   for (Engine e : kEngines) {
     EngineRun run;
     run.engine = e;
-    run.setup = "lattice of each row; 10 wake nodes x 0.2 c0";
+    run.setup = "lattice of each row; " + wake_setup(e);
     std::string why;
     for (std::size_t r = 0; r < ds.rows.size(); ++r) {
       if (cls[r].status == RowStatus::excluded) continue;
@@ -374,7 +384,7 @@ void compare_long_peer(const DataSet& ds, const std::vector<RowClass>& cls, Runn
   for (Engine e : kEngines) {
     EngineRun run;
     run.engine = e;
-    run.setup = "lattice of each row (20 x 20 cosine / 5 x 4 uniform); flat wake, 10 nodes x 0.2 c0";
+    run.setup = "lattice of each row (20 x 20 cosine / 5 x 4 uniform); flat wake, " + wake_setup(e);
     std::string why;
     for (std::size_t r = 0; r < ds.rows.size(); ++r) {
       if (cls[r].status == RowStatus::excluded) continue;
@@ -463,7 +473,7 @@ void compare_closed_form(const DataSet& ds, const std::vector<RowClass>& cls, Ru
   for (Engine e : kEngines) {
     EngineRun run;
     run.engine = e;
-    run.setup = "5 x 4, flat wake, 10 nodes x 0.2 c0";
+    run.setup = "5 x 4, flat wake, " + wake_setup(e);
     for (std::size_t r = 0; r < ds.rows.size(); ++r) {
       if (cls[r].status == RowStatus::excluded) continue;
       const Row& row = ds.rows[r];

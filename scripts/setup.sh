@@ -6,7 +6,7 @@ packages=(
   cmake ninja-build g++ gfortran pkg-config
   liblapack-dev libeigen3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
+  libtomlplusplus-dev nlohmann-json3-dev libcli11-dev liblbfgspp-dev
   clang libclang-rt-14-dev
   pybind11-dev python3-dev python3-numpy
 )

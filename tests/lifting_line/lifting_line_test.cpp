@@ -379,7 +379,124 @@ TEST(Flapping, PlungingRectangularWingReproducesTheSeedsFirstRow) {
   o.time_steps = 50;
   const FlappingResult c = solve_flapping(o);
   EXPECT_NEAR(c.ideal_propulsive_efficiency / r.ideal_propulsive_efficiency, 1.0, 1e-3);
-  // Rows 2 and 3 (twisting cycles) are not implemented: refused by name.
+}
+
+namespace {
+FlappingResult flapping_row(FlappingCycle cycle, int n = 199, int m = 39, int steps = 100) {
+  FlappingOptions o;
+  o.cycle = cycle;
+  o.fourier_terms = n;
+  o.control_points = m;
+  o.time_steps = steps;
+  return solve_flapping(o);
+}
+
+// The seed's printed row to half a unit of its last digit, the cycle's two
+// constraints to round-off, and the same C_L(t) sinusoid as the plunge row.
+void expect_row(const FlappingResult& r, double eta, double cpf, double prms) {
+  EXPECT_NEAR(r.ideal_propulsive_efficiency, eta, 0.0005);
+  EXPECT_NEAR(r.mean_power_coefficient, cpf, 0.000005);
+  EXPECT_NEAR(r.rms_flapping_rate, prms, 0.00005);
+  EXPECT_NEAR(r.mean_CL, 0.6269, 1e-12);   // round-off of a 100-step mean
+  EXPECT_NEAR(r.mean_CDi, -0.01, 1e-12);   // the thrust balance, solved to 1e-12 in p_hat
+  const FlappingResult plunge = flapping_row(FlappingCycle::plunge);
+  ASSERT_EQ(r.CL.size(), plunge.CL.size());
+  for (std::size_t s = 0; s < r.CL.size(); ++s) EXPECT_NEAR(r.CL[s], plunge.CL[s], 1e-12) << s;
+}
+}  // namespace
+
+TEST(Flapping, LinearWashoutReproducesTheSeedsSecondRow) {
+  // Seed: linear twist with the minimum-power magnitude maintained over the
+  // cycle: 91.2 %, mean CPf 0.02194, p_rms 0.1492, and the slide's
+  // C_La Omega_opt / C_L = 0.3487 + C_La p / C_L. The model
+  // (docs/lifting-line.md): Omega(t) minimises the wake loss per unit
+  // flapping power at the given C_L(t) and p(t).
+  const FlappingResult r = flapping_row(FlappingCycle::linear_washout);
+  std::printf("linear washout: eta %.4f %%, mean CPf %.6f, p_rms %.5f, C_La (Omega - p) / C_L %.5f\n",
+              100.0 * r.ideal_propulsive_efficiency, r.mean_power_coefficient, r.rms_flapping_rate,
+              r.washout_ratio.at(0));
+  expect_row(r, 0.912, 0.02194, 0.1492);
+  // The slide's constant, to half a unit of its 4th decimal, at every step
+  // (Omega cancels the rigid flapping term exactly: omega = psi = |2z/b|).
+  for (double w : r.washout_ratio) EXPECT_NEAR(w, 0.3487, 0.00005);
+  // The twist distribution is the tip washout times |2z/b|, zero at mid-span.
+  for (std::size_t s = 0; s < r.time.size(); ++s) {
+    EXPECT_EQ(r.twist[s].front(), 0.0);
+    EXPECT_NEAR(r.twist[s].back(), r.washout[s], 1e-15);
+  }
+  // Coarse grid (N = 39, 50 steps) within the seed's 0.03 %.
+  const FlappingResult c = flapping_row(FlappingCycle::linear_washout, 39, 19, 50);
+  EXPECT_NEAR(c.ideal_propulsive_efficiency / r.ideal_propulsive_efficiency, 1.0, 3e-4);
+}
+
+TEST(Flapping, OptimumTwistReproducesTheSeedsThirdRow) {
+  // Seed: the twist distribution-magnitude product minimised by BFGS over
+  // (M - 1)/2 control-point values at each instant: 92.0 %, 0.02174, 0.1467.
+  const FlappingResult r = flapping_row(FlappingCycle::optimum_twist);
+  std::printf("optimum twist: eta %.4f %%, mean CPf %.6f, p_rms %.5f, L-BFGS iterations %d, max gradient %.1e\n",
+              100.0 * r.ideal_propulsive_efficiency, r.mean_power_coefficient, r.rms_flapping_rate,
+              r.optimiser_iterations, r.max_relative_gradient);
+  expect_row(r, 0.920, 0.02174, 0.1467);
+  // Coarse grid (M = 19, N = 39, 50 steps) within the seed's 0.03 %.
+  const FlappingResult c = flapping_row(FlappingCycle::optimum_twist, 39, 19, 50);
+  EXPECT_NEAR(c.ideal_propulsive_efficiency / r.ideal_propulsive_efficiency, 1.0, 3e-4);
+  // 50 and 100 steps: the seed finds 5e-10 % (a smooth periodic integrand,
+  // the trapezoidal rule converges geometrically); asserted 1e-10.
+  const FlappingResult c100 = flapping_row(FlappingCycle::optimum_twist, 39, 19, 100);
+  EXPECT_NEAR(c.ideal_propulsive_efficiency / c100.ideal_propulsive_efficiency, 1.0, 1e-10);
+}
+
+TEST(Flapping, OptimumTwistIsAMinimumOfTheLossPerBendingMoment) {
+  // Independent of the optimiser's gradient: at several instants, moving any
+  // control-point twist by +-1e-4 rad raises L / B on both sides, and the
+  // two rises agree (no first-order term: a stationary point). The rises
+  // are 1e-11 to 1e-7 here; the round-off of L / B is about 1e-16.
+  FlappingOptions o;
   o.cycle = FlappingCycle::optimum_twist;
+  const FlappingResult r = solve_flapping(o);
+  const std::size_t nk = r.twist_z_over_b.size() - 1;
+  for (std::size_t s : {std::size_t{0}, std::size_t{10}, std::size_t{25}, std::size_t{60}, std::size_t{75}}) {
+    std::vector<double> x;  // the optimiser's variables: tip inwards, mid-span excluded
+    for (std::size_t k = nk; k >= 1; --k) x.push_back(r.twist[s][k]);
+    const auto ratio = [&](const std::vector<double>& v) {
+      const FlappingInstant in = evaluate_flapping_instant(o, r.CL[s], r.flapping_rate[s], v);
+      return in.loss / in.bending;
+    };
+    const FlappingInstant at = evaluate_flapping_instant(o, r.CL[s], r.flapping_rate[s], x);
+    EXPECT_NEAR(at.CPf, r.CPf[s], 1e-15) << s;  // the evaluation is the solver's instant
+    const double f0 = ratio(x);
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      std::vector<double> xp = x, xm = x;
+      xp[k] += 1e-4;
+      xm[k] -= 1e-4;
+      const double up = ratio(xp) - f0, down = ratio(xm) - f0;
+      EXPECT_GT(up, 0.0) << "step " << s << " station " << k;
+      EXPECT_GT(down, 0.0) << "step " << s << " station " << k;
+      EXPECT_LT(std::fabs(up - down), 0.01 * (up + down)) << "step " << s << " station " << k;
+    }
+  }
+}
+
+TEST(Flapping, TwistingLowersThePowerDownToTheEllipticBound) {
+  // The three cycles at the same C_L(t) and thrust: more freedom in the
+  // twist never costs power (optimum <= linear washout <= plunge), and no
+  // twist beats elliptic loading: mean C_Pf = C_Dp + mean loss >= C_Dp +
+  // mean(C_L^2) / (pi A) (the loss is pi A sum n A_n^2 >= pi A A_1^2).
+  const FlappingResult p = flapping_row(FlappingCycle::plunge);
+  const FlappingResult l = flapping_row(FlappingCycle::linear_washout);
+  const FlappingResult t = flapping_row(FlappingCycle::optimum_twist);
+  EXPECT_LT(t.mean_power_coefficient, l.mean_power_coefficient);
+  EXPECT_LT(l.mean_power_coefficient, p.mean_power_coefficient);
+  double cl2 = 0.0;
+  for (double c : t.CL) cl2 += c * c;
+  cl2 /= static_cast<double>(t.CL.size());
+  const double bound = 0.01 + cl2 / (std::numbers::pi * 14.0);
+  std::printf("mean CPf: plunge %.6f, linear washout %.6f, optimum twist %.6f, elliptic bound %.6f\n",
+              p.mean_power_coefficient, l.mean_power_coefficient, t.mean_power_coefficient, bound);
+  EXPECT_GT(t.mean_power_coefficient, bound);
+  // Twisting cycles refuse a lift that changes sign (the ratio L / B needs B > 0).
+  FlappingOptions o;
+  o.cycle = FlappingCycle::optimum_twist;
+  o.mean_CL = 0.2;
   EXPECT_THROW((void)solve_flapping(o), std::invalid_argument);
 }

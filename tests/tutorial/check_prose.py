@@ -27,6 +27,9 @@ Helpers available to the expressions:
     jcol(file, quantity, alpha=, i=0)
                                  that quantity over the heights of `alpha`,
                                  as a list of (h, value) sorted by h
+    fl(file, quantity, step=None) a JSON result of `vlmfig flapping`: a
+                                 top-level field, or that field of time
+                                 step `step`
     argmax(pairs), argmin(pairs) the h of the largest / smallest value
 and min, max, abs, round.
 
@@ -54,6 +57,9 @@ ALLOWED = {
     "8.5": "input: the listed DELTE (DATA.FOR)",
     "1.5": "input: a CL target named in the text",
 }
+# The seed's printed flapping table (AIAA 2013-2921 slides), quoted beside the runs.
+ALLOWED.update({n: "the seed's printed flapping table, not a run result" for n in (
+    "76.5", "91.2", "92.0", "0.02614", "0.02194", "0.02174", "0.1323", "0.1492", "0.1467")})
 
 MARK = re.compile(r"([-+]?\d+(?:\.\d+)?)(\s*%?)\s*<!--=\s*(.*?)\s*-->")
 NUMBER = re.compile(r"(?<![\w.])(\d+\.\d+)(?![\w.])")
@@ -127,13 +133,17 @@ def main(doc_path, results, update=False):
                if abs(p["alpha_deg"] - alpha) < 1e-9 and p.get("height_over_span") is not None]
         return sorted(out)
 
+    def fl(f, quantity, step=None):
+        d = doc(f)
+        return d[quantity] if step is None else d["time_steps_data"][step][quantity]
+
     def argmax(pairs):
         return max(pairs, key=lambda x: x[1])[0]
 
     def argmin(pairs):
         return min(pairs, key=lambda x: x[1])[0]
 
-    env = {"t": t, "col": col, "j": j, "jcol": jcol, "argmax": argmax, "argmin": argmin, "min": min,
+    env = {"t": t, "col": col, "j": j, "jcol": jcol, "fl": fl, "argmax": argmax, "argmin": argmin, "min": min,
            "max": max, "abs": abs, "round": round, "__builtins__": {}}
 
     # Inputs of the case files are not results.

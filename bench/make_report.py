@@ -2,6 +2,74 @@
 """Writes reports/performance.md (stdout) from the outputs of bench/run.sh."""
 import json, math, os, platform, re, subprocess, sys
 
+SECTION_BEGIN = "<!-- lifting-line-benchmarks: bench/run.sh --lifting-line rewrites from here -->"
+SECTION_END = "<!-- lifting-line-benchmarks: end -->"
+
+
+def lifting_line_section(gb):
+    """The lifting-line and flapping benchmarks (issue 14 targets) as markdown lines."""
+    def b(name):
+        for x in gb["benchmarks"]:
+            if x["name"] == name:
+                return x
+        return None
+
+    def ms(x, key="real_time"):
+        return x[key] * {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[x["time_unit"]]
+
+    ctx = gb.get("context", {})
+    load = ctx.get("load_avg") or []
+    L = [SECTION_BEGIN, "", "## Lifting line and flapping (issue 14)", ""]
+    L.append("Measured %s with `vlmfig_bench --benchmark_filter='BM_LiftingLine|BM_Flapping'` "
+             "(bench/run.sh --lifting-line): time per call, the mean over Google Benchmark's iterations "
+             "(at least 0.5 s per benchmark), the library's default threads. **The machine was shared**: "
+             "load average %s on %s cores while measuring (other agents' builds and tests), so the wall "
+             "times are upper bounds of the unloaded ones and vary between runs (by up to 4x seen); the "
+             "CPU time is less affected." %
+             (ctx.get("date", "?"), " / ".join("%.2f" % v for v in load) if load else "?",
+              ctx.get("num_cpus", "?")))
+    L.append("")
+    L.append("| benchmark | what | wall time | CPU time | target | status |")
+    L.append("|---|---|---|---|---|---|")
+    rows = (("BM_LiftingLine/50/0", "rectangle A = 8, 100 sections, free air", 10.0),
+            ("BM_LiftingLine/50/1", "the same at h/b = 0.2 (image horseshoes)", 10.0),
+            ("BM_LiftingLine/100/0", "200 sections, free air", None),
+            ("BM_FlappingCycle/0", "plunge cycle, N = 199, 100 steps", None),
+            ("BM_FlappingCycle/1", "linear-washout cycle, fine grid", None),
+            ("BM_FlappingCycle/2", "optimum-twist cycle (L-BFGS), fine grid", None),
+            ("BM_FlappingTable", "the seed's whole table, fine grid (3 cycles)", 60000.0))
+    for name, what, target in rows:
+        x = b(name)
+        if not x:
+            continue
+        t, c = ms(x), ms(x, "cpu_time")
+        if target is None:
+            L.append("| %s | %s | %.3g ms | %.3g ms | - | - |" % (name, what, t, c))
+        else:
+            L.append("| %s | %s | %.3g ms | %.3g ms | %s | %s |" % (name, what, t, c,
+                     "well under 10 ms" if target == 10.0 else "under a minute",
+                     ("met" if t < (0.5 * target if target == 10.0 else target) else "**not met**")))
+    L.append("")
+    L.append("\"Well under 10 ms\" is read as a wall time below 5 ms.")
+    L.append("")
+    L.append(SECTION_END)
+    return L
+
+
+if len(sys.argv) == 4 and sys.argv[1] == "--lifting-line":
+    # Rewrite only the lifting-line section of an existing report.
+    gb = json.load(open(sys.argv[2]))
+    report = sys.argv[3]
+    text = open(report).read()
+    sec = "\n".join(lifting_line_section(gb))
+    if SECTION_BEGIN in text and SECTION_END in text:
+        i, j = text.index(SECTION_BEGIN), text.index(SECTION_END) + len(SECTION_END)
+        text = text[:i] + sec + text[j:]
+    else:
+        text = text.rstrip("\n") + "\n\n" + sec + "\n"
+    sys.stdout.write(text)
+    sys.exit(0)
+
 out, build = sys.argv[1], sys.argv[2]
 rows = [json.loads(l) for l in open(os.path.join(out, "scaling.jsonl")) if l.strip()]
 big = json.load(open(os.path.join(out, "big_flat.json")))
@@ -163,4 +231,6 @@ if r80:
     P.append("")
 P.append("Listed case timings: modern `vlmfig run` %.3f s, Fortran port %.3f s (best of 5 process runs, "
          "same namelist).\n" % (listed["modern_s"], listed["fortran_s"]))
+P.extend(lifting_line_section(gb))
+P.append("")
 sys.stdout.write("\n".join(P) + "\n")

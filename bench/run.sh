@@ -3,13 +3,28 @@
 # machine:   bash bench/run.sh [BUILD_DIR]      (default: build)
 # Needs the targets vlmfig_cli, vlmfig-legacy, vlmfig_perf_case, vlmfig_bench.
 # Each case runs in its own process (peak memory = that process's VmHWM).
+#   bash bench/run.sh --lifting-line [BUILD_DIR]   only the lifting-line and
+# flapping benchmarks (a few seconds; needs vlmfig_bench): rewrites just their
+# section of reports/performance.md, with the load average at the time.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+section_only=
+if [ "${1:-}" = "--lifting-line" ]; then section_only=1; shift; fi
 build=${1:-$root/build}
 case $build in /*) ;; *) build=$root/$build ;; esac
 bin=$build/bin
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
+if [ -n "$section_only" ]; then
+  [ -x "$bin/vlmfig_bench" ] || { echo "bench/run.sh: $bin/vlmfig_bench missing (build it first)" >&2; exit 2; }
+  "$bin/vlmfig_bench" --benchmark_filter='BM_LiftingLine|BM_Flapping' --benchmark_format=json \
+    --benchmark_out="$out/gbench.json" --benchmark_out_format=json --benchmark_min_time=0.5 > /dev/null
+  python3 "$root/bench/make_report.py" --lifting-line "$out/gbench.json" "$root/reports/performance.md" \
+    > "$root/reports/performance.md.tmp"
+  mv "$root/reports/performance.md.tmp" "$root/reports/performance.md"
+  echo "updated the lifting-line section of reports/performance.md" >&2
+  exit 0
+fi
 for t in vlmfig vlmfig-legacy vlmfig_perf_case vlmfig_bench; do
   [ -x "$bin/$t" ] || { echo "bench/run.sh: $bin/$t missing (build it first)" >&2; exit 2; }
 done

@@ -116,12 +116,26 @@ void BM_LiftingLine(benchmark::State& state) {
 }
 BENCHMARK(BM_LiftingLine)->Args({50, 0})->Args({50, 1})->Args({100, 0})->Unit(benchmark::kMillisecond);
 
-// The flapping study on the fine grid (N = 199, 100 steps; target: the whole
-// table in under a minute). Only the plunge cycle exists so far.
-void BM_FlappingPlunge(benchmark::State& state) {
-  const vlmfig::FlappingOptions o;
+// The flapping study on the fine grid (N = 199, M = 39, 100 steps), one
+// cycle per benchmark (Arg: 0 plunge, 1 linear washout, 2 optimum twist), and
+// the seed's whole table (issue 14 target: under a minute).
+void BM_FlappingCycle(benchmark::State& state) {
+  vlmfig::FlappingOptions o;
+  o.cycle = static_cast<vlmfig::FlappingCycle>(state.range(0));
   for (auto _ : state) benchmark::DoNotOptimize(vlmfig::solve_flapping(o).ideal_propulsive_efficiency);
 }
-BENCHMARK(BM_FlappingPlunge)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FlappingCycle)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+void BM_FlappingTable(benchmark::State& state) {
+  for (auto _ : state) {
+    for (auto c : {vlmfig::FlappingCycle::plunge, vlmfig::FlappingCycle::linear_washout,
+                   vlmfig::FlappingCycle::optimum_twist}) {
+      vlmfig::FlappingOptions o;
+      o.cycle = c;
+      benchmark::DoNotOptimize(vlmfig::solve_flapping(o).ideal_propulsive_efficiency);
+    }
+  }
+}
+BENCHMARK(BM_FlappingTable)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -17,7 +17,9 @@ struct FlappingCliOptions {
   std::string case_file, output, svg;
 };
 
-// CL, CDi and CPf over one cycle (the seed's figures), three panels.
+// CL, CDi and CPf over one cycle (the seed's figures), three panels; for the
+// twisting cycles a fourth: the twist against z/b at four instants (the
+// seed's Figs. 7 and 12).
 std::string cycle_svg(const vlmfig::FlappingResult& r, const std::string& title) {
   vlmfig::plot::Figure f;
   f.title = title;
@@ -40,6 +42,31 @@ std::string cycle_svg(const vlmfig::FlappingResult& r, const std::string& title)
   panel("CL", "CL", r.CL);
   panel("CDi", "CDi", r.CDi);
   panel("CPf", "CPf", r.CPf);
+  bool twisted = false;
+  for (const auto& tw : r.twist)
+    for (double v : tw) twisted = twisted || v != 0.0;
+  if (twisted) {
+    vlmfig::plot::Panel p;
+    p.id = "twist";
+    p.title = "twist (washout positive)";
+    p.x_label = "z / b";
+    p.y_label = "twist, deg";
+    const std::size_t n = r.time.size();
+    for (std::size_t q = 0; q < 4; ++q) {
+      const std::size_t s = q * n / 4;
+      vlmfig::plot::Series ser;
+      char label[40];
+      std::snprintf(label, sizeof label, "t/tau = %.2f", r.time[s]);
+      ser.id = "t" + std::to_string(q);
+      ser.label = label;
+      ser.x = r.twist_z_over_b;
+      for (double v : r.twist[s]) ser.y.push_back(v * 180.0 / 3.14159265358979323846);
+      ser.style = vlmfig::plot::Style::line;
+      p.series.push_back(ser);
+    }
+    f.panels.push_back(p);
+    f.columns = 2;
+  }
   char note[200];
   std::snprintf(note, sizeof note, "ideal propulsive efficiency %.2f %%, mean CPf %.5f, p_rms %.4f",
                 100.0 * r.ideal_propulsive_efficiency, r.mean_power_coefficient, r.rms_flapping_rate);

@@ -477,6 +477,84 @@ TEST(Flapping, OptimumTwistIsAMinimumOfTheLossPerBendingMoment) {
   }
 }
 
+TEST(Flapping, OptimumTwistMatchesTheClosedFormStationaryPoint) {
+  // L / B is a quadratic over an affine function of the twist x, so its
+  // minimum has a closed form, computed here from the instant evaluator
+  // alone (independent of the optimiser and its gradient): B = b0 + b.x and
+  // L = l0 + g.x + x.H x recovered by probing (exact for a quadratic up to
+  // round-off); the stationary point 2 H x + g = F b with F = L / B gives
+  // x = H^-1 (F b - g) / 2 and a quadratic for F. Coarse grid (N = 39,
+  // M = 19: 9 twist values) to keep the probing cheap.
+  FlappingOptions o;
+  o.cycle = FlappingCycle::optimum_twist;
+  o.fourier_terms = 39;
+  o.control_points = 19;
+  o.time_steps = 20;
+  const FlappingResult r = solve_flapping(o);
+  const int nk = static_cast<int>(r.twist_z_over_b.size()) - 1;
+  double worst_f = 0.0, worst_x = 0.0;
+  for (std::size_t s : {std::size_t{0}, std::size_t{3}, std::size_t{5}, std::size_t{12}, std::size_t{15}}) {
+    const double cl = r.CL[s], p = r.flapping_rate[s];
+    auto eval = [&](const Eigen::VectorXd& x) {
+      return evaluate_flapping_instant(o, cl, p, std::vector<double>(x.data(), x.data() + x.size()));
+    };
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(nk);
+    const FlappingInstant e0 = eval(zero);
+    Eigen::VectorXd b(nk), g(nk);
+    Eigen::MatrixXd h(nk, nk);
+    std::vector<FlappingInstant> ep(nk), em(nk);
+    for (int i = 0; i < nk; ++i) {
+      Eigen::VectorXd u = zero;
+      u(i) = 1.0;
+      ep[i] = eval(u);
+      em[i] = eval(-u);
+      b(i) = 0.5 * (ep[i].bending - em[i].bending);
+      g(i) = 0.5 * (ep[i].loss - em[i].loss);
+      h(i, i) = 0.5 * (ep[i].loss + em[i].loss) - e0.loss;
+    }
+    for (int i = 0; i < nk; ++i)
+      for (int j = i + 1; j < nk; ++j) {
+        Eigen::VectorXd u = zero;
+        u(i) = 1.0;
+        u(j) = 1.0;
+        h(i, j) = h(j, i) = 0.5 * (eval(u).loss - ep[i].loss - ep[j].loss + e0.loss);
+      }
+    const Eigen::LDLT<Eigen::MatrixXd> hf(h);
+    const Eigen::VectorXd y = hf.solve(b) / 2.0, z = hf.solve(g) / 2.0;  // x = F y - z
+    // F (b0 + b.x) = l0 + g.x + x.H x with x = F y - z: a F^2 + c1 F + c0 = 0.
+    const double a = b.dot(y) - y.dot(h * y), c1 = e0.bending - b.dot(z) - g.dot(y) + 2.0 * y.dot(h * z),
+                 c0 = -(e0.loss - g.dot(z) + z.dot(h * z));
+    const double disc = std::sqrt(c1 * c1 - 4.0 * a * c0);
+    double best = 1e300;
+    Eigen::VectorXd xbest;
+    for (double f : {(-c1 + disc) / (2.0 * a), (-c1 - disc) / (2.0 * a)}) {
+      const Eigen::VectorXd x = f * y - z;
+      const FlappingInstant in = eval(x);
+      if (in.bending > 0.0 && in.loss / in.bending < best) {
+        best = in.loss / in.bending;
+        xbest = x;
+      }
+    }
+    ASSERT_EQ(xbest.size(), nk);
+    const double fs = r.objective[s];
+    worst_f = std::max(worst_f, std::fabs(fs / best - 1.0));
+    for (int k = 0; k < nk; ++k) worst_x = std::max(worst_x, std::fabs(r.twist[s][nk - k] - xbest(k)));
+    // The optimiser's answer is never below the closed-form minimum
+    // (beyond round-off, 1e-14 relative) and is within 1e-12 of it: the
+    // objective is second order in the twist error.
+    EXPECT_GT(fs / best - 1.0, -1e-14) << s;
+    EXPECT_LT(fs / best - 1.0, 1e-12) << s;
+  }
+  std::printf("optimum twist vs closed form (N = 39, M = 19): objective within %.1e, twist within %.1e rad\n",
+              worst_f, worst_x);
+  // The twist itself (first order in the optimiser's error): measured 6e-13
+  // rad with this compiler; asserted 1e-9 rad, a margin of 1e3 for other
+  // builds' round-off. The optimisation starts degrees away (the flapping
+  // term cancelled, no washout), so an optimiser that stops early or
+  // minimises something else misses by orders of magnitude.
+  EXPECT_LT(worst_x, 1e-9);
+}
+
 TEST(Flapping, TwistingLowersThePowerDownToTheEllipticBound) {
   // The three cycles at the same C_L(t) and thrust: more freedom in the
   // twist never costs power (optimum <= linear washout <= plunge), and no

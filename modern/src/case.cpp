@@ -67,7 +67,16 @@ std::string list(const std::vector<double>& v) {
   for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + num(v[i]);
   return s + "]";
 }
-std::string point(const std::array<double, 2>& p) { return "[" + num(p[0]) + ", " + num(p[1]) + "]"; }
+// Appended piecewise: GCC 12 at -O3 flags `"[" + num(..) + ...` with a false
+// -Wrestrict (GCC bug 105329), which -Werror makes an error.
+std::string point(const std::array<double, 2>& p) {
+  std::string s = "[";
+  s += num(p[0]);
+  s += ", ";
+  s += num(p[1]);
+  s += "]";
+  return s;
+}
 
 // x(y) of a piecewise-linear edge: slopes[i] applies between breaks[i-1] and
 // breaks[i] (breaks[-1] = 0); the last slope continues outboard.
@@ -379,7 +388,11 @@ std::vector<ValidationIssue> validate(const Case& c) {
     const Flap& fl = c.flaps[f];
     const std::string key = "flaps[" + std::to_string(f) + "]";
     const auto& h = fl.hinge;
-    const std::string hv = "[" + point(h[0]) + ", " + point(h[1]) + "]";
+    std::string hv = "[";  // piecewise, as point() (GCC bug 105329)
+    hv += point(h[0]);
+    hv += ", ";
+    hv += point(h[1]);
+    hv += "]";
     bool finite_hinge = true;
     for (const auto& pt : h)
       for (double v : pt) finite_hinge = finite_hinge && finite(v);

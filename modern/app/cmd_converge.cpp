@@ -13,6 +13,7 @@
 #include "output.hpp"
 #include "vlmfig/converge.hpp"
 #include "vlmfig/io/toml_reader.hpp"
+#include "vlmfig/plot/study_plots.hpp"
 
 namespace vlmfig::cli {
 namespace {
@@ -50,7 +51,7 @@ std::pair<CLI::App*, Runner> add_converge(CLI::App& app, const Context&) {
               if (!o->svg.empty()) svg = std::make_unique<Output>(o->svg);
               const vlmfig::ConvergenceStudy s = vlmfig::converge(c, lattices);
               out.commit(o->format == "json" ? vlmfig::write_convergence_json(s) : vlmfig::write_convergence_table(s));
-              if (svg) svg->commit(vlmfig::write_convergence_svg(s));
+              if (svg) svg->commit(vlmfig::plot::write_convergence_svg(s));
               return 0;
             } catch (const vlmfig::InputError& e) {
               std::cerr << "vlmfig converge: " << o->case_file << ": " << e.what() << "\n";

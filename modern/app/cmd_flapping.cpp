@@ -8,6 +8,7 @@
 #include "output.hpp"
 #include "vlmfig/case.hpp"
 #include "vlmfig/flapping.hpp"
+#include "vlmfig/io/files.hpp"
 #include "vlmfig/plot/svg.hpp"
 
 namespace vlmfig::cli {
@@ -60,7 +61,7 @@ std::pair<CLI::App*, Runner> add_flapping(CLI::App& app, const Context&) {
               Output out(o->output);
               if (!o->svg.empty()) {
                 try {
-                  vlmfig::plot::write_file_atomic(o->svg, cycle_svg(r, "flapping cycle, A = " +
+                  vlmfig::io::write_file_atomic(o->svg, cycle_svg(r, "flapping cycle, A = " +
                                                                          vlmfig::format_number(opt.aspect_ratio)));
                 } catch (const std::runtime_error& e) {
                   std::cerr << "vlmfig: --svg: " << e.what() << "\n";

@@ -7,7 +7,7 @@
 #include "commands.hpp"
 #include "vlmfig/io/diff.hpp"
 #include "vlmfig/io/toml_reader.hpp"
-#include "vlmfig/plot/svg.hpp"
+#include "vlmfig/io/files.hpp"
 #include "vlmfig/plot/sweep_plots.hpp"
 #include "vlmfig/report/report.hpp"
 
@@ -32,7 +32,7 @@ std::pair<CLI::App*, Runner> add_plot(CLI::App& app, const Context& ctx) {
   const std::filesystem::path self = ctx.self;
   return {plot, [o, self] {
             try {
-              vlmfig::plot::require_writable_directory(o->out);
+              vlmfig::io::require_writable_directory(o->out);
             } catch (const std::exception& e) {
               std::cerr << "vlmfig plot: --out: " << e.what() << "\n";
               return 2;

@@ -31,7 +31,7 @@
 #include "vlmfig/io/toml_reader.hpp"
 #include "vlmfig/io/writers.hpp"
 #include "vlmfig/io/vtk.hpp"                // views (VIEW)
-#include "vlmfig/plot/svg.hpp"              // views (VIEW)
+#include "vlmfig/io/files.hpp"               // views (VIEW)
 #include "vlmfig/plot/sweep_plots.hpp"      // views (VIEW)
 #include "vlmfig/report/report.hpp"         // views (VIEW)
 #include "vlmfig/parallel.hpp"
@@ -379,7 +379,7 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
                 try {
                   if (!view_args.plot_dir.empty()) {
                     view_error = "--plot: ";
-                    vlmfig::plot::require_writable_directory(view_args.plot_dir);
+                    vlmfig::io::require_writable_directory(view_args.plot_dir);
                   }
                   view_error = "--data-root " + view_args.data_root + ": ";
                   if (!view_args.data_root.empty() &&

@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "output.hpp"
 #include "vlmfig/io/toml_reader.hpp"
+#include "vlmfig/plot/study_plots.hpp"
 #include "vlmfig/trim.hpp"
 
 namespace vlmfig::cli {
@@ -92,7 +93,7 @@ std::pair<CLI::App*, Runner> add_trim(CLI::App& app, const Context&) {
               const std::string text = o->format == "json"  ? vlmfig::write_trim_json(r)
                                        : o->format == "csv" ? vlmfig::write_trim_csv(r)
                                                             : vlmfig::write_trim_table(r);
-              const std::string plot = svg ? vlmfig::write_trim_svg(r) : std::string();
+              const std::string plot = svg ? vlmfig::plot::write_trim_svg(r) : std::string();
               out.commit(text);
               if (svg) svg->commit(plot);
               return 0;

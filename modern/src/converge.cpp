@@ -10,7 +10,6 @@
 #include <set>
 
 #include "vlmfig/lifting_line.hpp"
-#include "vlmfig/plot/svg.hpp"
 
 namespace vlmfig {
 namespace {
@@ -279,13 +278,14 @@ ConvergenceStudy converge(const Case& base, std::vector<LatticeSize> lattices) {
 // ------------------------------------------------------------------ writers
 namespace {
 nlohmann::json opt(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
-std::string units_of(const std::string& name) {
+}  // namespace
+
+std::string quantity_unit(const std::string& name) {
   if (name.rfind("d", 0) == 0 && name.find("_d") != std::string::npos) return "1/deg";
   if (name == "Kp") return "1/rad";
   if (name == "x_cp") return "case length unit";
   return "1";
 }
-}  // namespace
 
 std::string write_convergence_json(const ConvergenceStudy& s) {
   using nlohmann::json;
@@ -332,7 +332,7 @@ std::string write_convergence_json(const ConvergenceStudy& s) {
       json v = json::array();
       for (const auto& x : q.values) v.push_back(opt(x));
       jq["values"] = v;
-      jq["unit"] = units_of(q.name);
+      jq["unit"] = quantity_unit(q.name);
       jq["richardson_limit"] = opt(q.limit);
       jq["observed_order"] = opt(q.order);
       jq["order_assumed"] = q.order_assumed;
@@ -397,56 +397,6 @@ std::string write_convergence_table(const ConvergenceStudy& s) {
     out += "\n";
   }
   return out;
-}
-
-std::string write_convergence_svg(const ConvergenceStudy& s) {
-  plot::Figure f;
-  f.title = "Lattice convergence: " + s.title;
-  f.columns = 3;
-  if (s.points.empty()) return plot::render_svg(f);
-  const PointConvergence& p = s.points.front();
-  for (const auto& q : p.quantities) {
-    plot::Panel pan;
-    pan.id = plot::sanitize_id(q.name);
-    pan.title = q.name + " (" + to_string(q.status) + ")";
-    pan.x_label = "h = 1/sqrt(panels)";
-    pan.y_label = q.name + " [" + units_of(q.name) + "]";
-    plot::Series v;
-    v.id = "values";
-    v.label = "lattices";
-    for (std::size_t i = 0; i < q.values.size(); ++i)
-      if (q.values[i]) {
-        v.x.push_back(s.h[i]);
-        v.y.push_back(*q.values[i]);
-      }
-    pan.series.push_back(v);
-    if (q.limit) {
-      plot::Series lim;
-      lim.id = "limit";
-      lim.label = "Richardson limit";
-      lim.style = plot::Style::markers;
-      lim.hollow = true;
-      lim.x = {0.0};
-      lim.y = {*q.limit};
-      pan.series.push_back(lim);
-      if (q.gci_abs && q.values.back()) {
-        plot::Series band;
-        band.id = "gci";
-        band.label = "finest +- GCI";
-        band.style = plot::Style::line;
-        band.dashed = true;
-        band.x = {s.h.back(), s.h.back()};
-        band.y = {*q.values.back() - *q.gci_abs, *q.values.back() + *q.gci_abs};
-        pan.series.push_back(band);
-      }
-    }
-    f.panels.push_back(pan);
-  }
-  f.notes.push_back("Point 0: alpha " + fmt("%g", p.point.alpha_deg) + " deg, h/b " +
-                    (p.point.height_over_span ? fmt("%g", *p.point.height_over_span) : std::string("free air")) +
-                    "; " + std::string(to_string(s.variant)) + " variant. GCI: Roache, Fs " + fmt("%.2f", kSafetyFactorThree) +
-                    " (" + fmt("%.1f", kSafetyFactorTwo) + " for two lattices).");
-  return plot::render_svg(f);
 }
 
 }  // namespace vlmfig

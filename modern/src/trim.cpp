@@ -1,7 +1,6 @@
-// trim.cpp - Newton trim on (alpha, delta); JSON/CSV/table/SVG writers.
+// trim.cpp - Newton trim on (alpha, delta); JSON/CSV/table writers (the SVG
+// figure is plot/study_plots.cpp).
 #include "vlmfig/trim.hpp"
-
-#include "vlmfig/plot/svg.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -341,64 +340,6 @@ std::string write_trim_table(const TrimResult& r) {
     os << buf;
   }
   return os.str();
-}
-
-std::string write_trim_svg(const TrimResult& r) {
-  trim_to_json(r);  // finiteness check
-  std::vector<const TrimPoint*> ge;  // in ground effect, by height
-  const TrimPoint* free = nullptr;
-  double xhi = 0.0;
-  for (const TrimPoint& p : r.points) {
-    if (p.height_over_span) {
-      ge.push_back(&p);
-      xhi = std::max(xhi, *p.height_over_span);
-    } else if (!free) {
-      free = &p;
-    }
-  }
-  std::sort(ge.begin(), ge.end(),
-            [](const TrimPoint* a, const TrimPoint* b) { return *a->height_over_span < *b->height_over_span; });
-  const double xmax = plot::nice_axis(0.0, xhi > 0.0 ? xhi : 1.0).hi;
-  plot::Panel panel;
-  panel.id = "trim";
-  panel.title = "CL = " + fmt("%.3f", r.target_CL) + ", CM = 0 about x = " + fmt("%.4f", r.moment_x) + ", flap " +
-                std::to_string(r.flap) + " (" + edge_name(r.edge) + " edge)";
-  panel.x_label = "h/b";
-  panel.y_label = "angle (deg)";
-  panel.x_range = std::make_pair(0.0, xmax);
-  const char* ids[2] = {"alpha", "delta"};
-  const char* labels[2] = {"alpha", "flap deflection"};
-  for (int s = 0; s < 2; ++s) {
-    const auto val = [s](const TrimPoint& p) { return s == 0 ? p.alpha_deg : p.deflection_deg; };
-    if (!ge.empty()) {
-      plot::Series ser;
-      ser.id = ids[s];
-      ser.label = labels[s];
-      ser.color = s;
-      for (const TrimPoint* p : ge) {
-        ser.x.push_back(*p->height_over_span);
-        ser.y.push_back(val(*p));
-      }
-      panel.series.push_back(ser);
-    }
-    if (free) {
-      plot::Series ser;
-      ser.id = std::string(ids[s]) + "_free_air";
-      ser.label = std::string(labels[s]) + ", free air";
-      ser.color = s;
-      ser.style = plot::Style::line;
-      ser.dashed = true;
-      ser.x = {0.0, xmax};
-      ser.y = {val(*free), val(*free)};
-      panel.series.push_back(ser);
-    }
-  }
-  plot::Figure fig;
-  fig.title = "Trim schedule" + (r.title.empty() ? std::string() : ": " + r.title) + " (" +
-              std::string(to_string(r.variant)) + ")";
-  fig.panels.push_back(panel);
-  fig.notes.push_back("h/b at the root-chord trailing edge; delta positive trailing edge down; dashed: free air");
-  return plot::render_svg(fig);
 }
 
 }  // namespace vlmfig

@@ -7,7 +7,7 @@ if(VLMFIG_WERROR)
   list(APPEND _w -Werror)
 endif()
 add_executable(golden_test golden_test.cpp)
-target_link_libraries(golden_test PRIVATE vlmfig::vlmfig GTest::gtest_main)
+target_link_libraries(golden_test PRIVATE vlmfig::tools GTest::gtest_main)
 target_compile_options(golden_test PRIVATE ${_w})
 target_compile_definitions(golden_test PRIVATE
   VLMFIG_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}"

@@ -30,6 +30,18 @@ foreach(f bin/vlmfig bin/vlmfig-legacy include/vlmfig/analysis.hpp include/vlmfi
     fail("${f} not installed")
   endif()
 endforeach()
+# Only the solver library and its headers: the tools' libraries (io, plot,
+# report; docs/cpp-api.md) are not installed, nor are their headers.
+foreach(f include/vlmfig/report/report.hpp include/vlmfig/plot/svg.hpp include/vlmfig/io/diff.hpp
+          include/vlmfig/variants.hpp)
+  if(EXISTS ${prefix}/${f})
+    fail("${f} installed: a tool library's header (only the solver's are installed)")
+  endif()
+endforeach()
+file(GLOB tool_libs ${prefix}/lib*/libvlmfig_*)
+if(tool_libs)
+  fail("tool libraries installed: ${tool_libs}")
+endif()
 file(GLOB cfg ${prefix}/lib*/cmake/vlmfig/vlmfigConfig.cmake)
 file(GLOB cfgver ${prefix}/lib*/cmake/vlmfig/vlmfigConfigVersion.cmake)
 file(GLOB targets ${prefix}/lib*/cmake/vlmfig/vlmfigTargets.cmake)
@@ -41,7 +53,7 @@ endif()
 # 3. Nothing private or build-tree specific in the exported interface:
 #    no source/build path, no toml++, no -fopenmp compile option.
 file(READ ${targets} exported)
-foreach(bad "${SOURCE_DIR}" "${BUILD_DIR}" "toml" "-fopenmp")
+foreach(bad "${SOURCE_DIR}" "${BUILD_DIR}" "toml" "-fopenmp" "vlmfig_io" "vlmfig_plot" "vlmfig_report")
   string(FIND "${exported}" "${bad}" at)
   if(NOT at EQUAL -1)
     fail("exported targets file mentions '${bad}' (private or build-tree detail leaked)")

@@ -2,7 +2,7 @@
 # Every *_test.cpp here is part of the unit suite (a new file needs no edit).
 file(GLOB _unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(vlmfig_unit_tests ${_unit_sources})
-target_link_libraries(vlmfig_unit_tests PRIVATE vlmfig::vlmfig GTest::gtest_main)
+target_link_libraries(vlmfig_unit_tests PRIVATE vlmfig::tools GTest::gtest_main)
 set(_w -Wall -Wextra -Wpedantic)
 if(VLMFIG_WERROR)
   list(APPEND _w -Werror)

@@ -15,6 +15,7 @@
 #include "vlmfig/analysis.hpp"
 #include "vlmfig/converge.hpp"
 #include "vlmfig/io/toml_reader.hpp"
+#include "vlmfig/plot/study_plots.hpp"
 
 using namespace vlmfig;
 
@@ -136,7 +137,7 @@ TEST(Converge, EachLatticeIsExactlyAnalyzeWithThatLattice) {
     EXPECT_TRUE(found) << n;
   }
   const std::string json = write_convergence_json(s), table = write_convergence_table(s),
-                    svg = write_convergence_svg(s);
+                    svg = plot::write_convergence_svg(s);
   EXPECT_NE(json.find("\"richardson_limit\""), std::string::npos);
   EXPECT_NE(table.find("dCM_ddelta[0]"), std::string::npos);
   EXPECT_NE(svg.find("<svg"), std::string::npos);

@@ -9,7 +9,7 @@ if(VLMFIG_WERROR)
   list(APPEND _w -Werror)
 endif()
 add_executable(validation_test validation_test.cpp accuracy_test.cpp converge_test.cpp)
-target_link_libraries(validation_test PRIVATE vlmfig::vlmfig GTest::gtest_main)
+target_link_libraries(validation_test PRIVATE vlmfig::tools GTest::gtest_main)
 target_compile_options(validation_test PRIVATE ${_w})
 target_compile_definitions(validation_test PRIVATE
   VLMFIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -131,8 +131,9 @@ std::optional<double> centre_of_pressure(double CL, double CM, double moment_x, 
 
 std::string write_convergence_json(const ConvergenceStudy& s);
 std::string write_convergence_table(const ConvergenceStudy& s);
-// One panel per quantity of the first point: value vs h with the Richardson
-// limit at h = 0 and its GCI band.
-std::string write_convergence_svg(const ConvergenceStudy& s);
+// Unit of a study quantity by its name: "1/deg" (derivatives), "1/rad"
+// (Kp), "case length unit" (x_cp), else "1". The figure:
+// plot::write_convergence_svg (vlmfig/plot/study_plots.hpp).
+std::string quantity_unit(const std::string& name);
 
 }  // namespace vlmfig

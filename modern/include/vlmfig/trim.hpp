@@ -92,8 +92,6 @@ inline constexpr const char* kTrimSchema = "vlmfig-trim/1";
 std::string write_trim_json(const TrimResult& r);
 std::string write_trim_csv(const TrimResult& r);
 std::string write_trim_table(const TrimResult& r);
-// Trim schedule: alpha and delta (deg) against h/b; free air as dashed
-// horizontal lines; drawn with vlmfig/plot/svg.hpp (deterministic text).
-std::string write_trim_svg(const TrimResult& r);
+// The trim-schedule figure: plot::write_trim_svg (vlmfig/plot/study_plots.hpp).
 
 }  // namespace vlmfig

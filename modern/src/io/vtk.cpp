@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <type_traits>
 
-#include "vlmfig/plot/svg.hpp"
+#include "vlmfig/io/files.hpp"
 #include "vlmfig/surface.hpp"
 
 namespace vlmfig::io {
@@ -221,14 +221,14 @@ std::string pvd_collection(const std::vector<PvdEntry>& entries) {
        "  <Collection>\n";
   for (const PvdEntry& e : entries)
     s << "    <DataSet timestep=\"" << n17(e.timestep) << "\" group=\"\" part=\"" << e.part << "\" file=\""
-      << plot::xml_escape(e.file) << "\"/>\n";
+      << xml_escape(e.file) << "\"/>\n";
   s << "  </Collection>\n</VTKFile>\n";
   return s.str();
 }
 
 VtkViews::VtkViews(const Case& c, std::filesystem::path dir, VtkViewOptions opt)
     : case_(c), dir_(std::move(dir)), opt_(opt) {
-  plot::require_writable_directory(dir_);
+  require_writable_directory(dir_);
   ops_ = operating_points(c);
   flap_id_ = flap_panel_ids(c);
   span_rc_ = make_planform(c.planform, c.model).span;
@@ -260,7 +260,7 @@ void VtkViews::write_frame(const Frame& f, bool final_frame) {
                                 vtp_control_points(f.lattice, f.gamma, flap_id_, scale, opt_.mirror, c.str()),
                                 vtp_wake(f.wake, ground ? &*ground : nullptr, scale, opt_.mirror, c.str())};
   for (int k = 0; k < 3; ++k) {
-    plot::write_file_atomic(dir_ / names[k], texts[k]);
+    write_file_atomic(dir_ / names[k], texts[k]);
     written_.push_back(dir_ / names[k]);
     if (opt_.every_iteration) iterations_[f.index].push_back({static_cast<double>(f.iteration), k, names[k]});
     if (final_frame) finals_.push_back({static_cast<double>(f.index), k, names[k]});
@@ -293,12 +293,12 @@ std::vector<std::filesystem::path> VtkViews::finish() {
   for (const auto& [index, entries] : iterations_) {
     char b[32];
     std::snprintf(b, sizeof b, "p%04zu.pvd", index);
-    plot::write_file_atomic(dir_ / b, pvd_collection(entries));
+    write_file_atomic(dir_ / b, pvd_collection(entries));
     written_.push_back(dir_ / b);
   }
   std::stable_sort(finals_.begin(), finals_.end(),
                    [](const PvdEntry& a, const PvdEntry& b) { return a.timestep < b.timestep; });
-  plot::write_file_atomic(dir_ / "views.pvd", pvd_collection(finals_));
+  write_file_atomic(dir_ / "views.pvd", pvd_collection(finals_));
   written_.push_back(dir_ / "views.pvd");
   return written_;
 }

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "vlmfig/io/files.hpp"
 #include "vlmfig/io/writers.hpp"
 #include "vlmfig/plot/svg.hpp"
 #include "vlmfig/report/dataset.hpp"
@@ -449,10 +450,10 @@ PlotSet make_sweep_plots(const json& doc, const PlotOptions& opt) {
 }
 
 std::vector<std::filesystem::path> write_plot_set(const PlotSet& set, const std::filesystem::path& dir) {
-  require_writable_directory(dir);
+  io::require_writable_directory(dir);
   std::vector<std::filesystem::path> out;
   for (const auto& [name, text] : set.files) {
-    write_file_atomic(dir / name, text);
+    io::write_file_atomic(dir / name, text);
     out.push_back(dir / name);
   }
   return out;

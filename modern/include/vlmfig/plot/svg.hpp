@@ -16,7 +16,6 @@
 // Non-finite values are skipped (never written).
 #pragma once
 
-#include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -61,18 +60,9 @@ Axis nice_axis(double lo, double hi, int target_intervals = 5);
 
 std::string render_svg(const Figure& f);
 
-std::string xml_escape(std::string_view s);
 // Deterministic number text: %.12g, "-0" written as "0".
 std::string number_text(double v);
 // Identifier with characters outside [A-Za-z0-9_.-] replaced by '_'.
 std::string sanitize_id(std::string_view s);
-
-// Writes `text` to `path` through a temporary file in the same directory
-// and a rename (no partial file on failure). Throws std::runtime_error
-// naming the path.
-void write_file_atomic(const std::filesystem::path& path, const std::string& text);
-// Creates `dir` if needed and checks it accepts a file; throws
-// std::runtime_error naming the directory and the reason.
-void require_writable_directory(const std::filesystem::path& dir);
 
 }  // namespace vlmfig::plot

@@ -11,6 +11,8 @@
 #include <numbers>
 #include <optional>
 #include <sstream>
+#include <string>
+#include <utility>
 
 #include "vlmfig/images.hpp"
 #include "vlmfig/influence.hpp"
@@ -97,15 +99,22 @@ GeometrySummary geometry_summary(const Case& c) {
 
 PointSolution solve_point(const Case& c, const OperatingPoint& op) { return solve_point(c, op, nullptr); }
 
-PointSolution solve_point(const Case& c, const OperatingPoint& op, FactorizationCache* cache,
-                          const SolveObserver* observer) {
+namespace {
+
+// ---- Stages of solve_point -------------------------------------------------
+
+void check_point(const Case& c, const OperatingPoint& op) {
   throw_if_invalid(c);
   if (op.flap_deflections_deg.size() != c.flaps.size())
     throw AnalysisError("operating point has " + std::to_string(op.flap_deflections_deg.size()) +
                         " flap deflections for " + std::to_string(c.flaps.size()) + " flaps");
+}
+
+// Planform, lattice, camber and twist, then the flaps (GEOM, ZWINGIN,
+// SLOPE, the flap rotation), in root chords.
+void build_geometry(const Case& c, const OperatingPoint& op, PointSolution& s) {
   const Model& m = c.model;
   const double cr = c.planform.root_chord;
-  PointSolution s;
   s.planform = planform_of(c);
   const PlanformGeometry& g = s.planform;
   LatticeOptions lattice_options = c.lattice;
@@ -119,243 +128,390 @@ PointSolution solve_point(const Case& c, const OperatingPoint& op, Factorization
                      (kPi / 180.0) * op.flap_deflections_deg[f]});
   }
   deflect_flaps(s.lattice, g, flaps, m);
-  Lattice& lat = s.lattice;
+}
 
-  const double alpha = (kPi / 180.0) * op.alpha_deg;
-  const double di = g.dihedral_rad;
+// The ground's image system at h/b (none in free air). Every point of the
+// (cambered, flapped) wing must be above the ground: height above the plane
+// through h below the root TE, inclined at alpha, is h + (1 - x) sin a +
+// z cos a. The minimum h/b is given in the error.
+ImageSet ground_images(const OperatingPoint& op, const PlanformGeometry& g, const Lattice& lat, double alpha,
+                       const Model& m) {
   ImageSet images;
-  if (op.height_over_span) {
-    // Every point of the (cambered, flapped) wing must be above the ground:
-    // height above the plane through h below the root TE, inclined at alpha,
-    // is h + (1 - x) sin a + z cos a. The minimum h/b is given in the error.
-    double h_min = -std::numeric_limits<double>::infinity();
-    auto need = [&](const Vec3& q) { h_min = std::max(h_min, (q.x - 1.0) * std::sin(alpha) - q.z * std::cos(alpha)); };
-    for (std::size_t n = 0; n < lat.size(); ++n) {
-      need(lat.control[n]);
-      need(lat.left[n]);
-      need(lat.right[n]);
-    }
-    for (const Vec3& q : lat.te_left) need(q);
-    for (const Vec3& q : lat.te_right) need(q);
-    need({1.0 + g.trailing_edge_extra(g.semi_span), g.semi_span, 0.0});  // tip trailing edge
-    if (!(*op.height_over_span * g.span > h_min)) {
-      std::ostringstream msg;
-      msg.precision(6);
-      msg << "flight.height_over_span = " << *op.height_over_span << " puts part of the wing at or below the ground at"
-          << " alpha = " << op.alpha_deg << " deg: the minimum h/b for this planform, flaps and alpha is "
-          << h_min / g.span;
-      throw InputError(msg.str());
-    }
-    // GEOM: HOVB = HOVB*BCROP (height at the root TE), SECDIS = HOVB/sin a.
-    images.ground = make_ground_plane(*op.height_over_span * g.span, alpha, m.exact_ground_image);
+  if (!op.height_over_span) return images;
+  double h_min = -std::numeric_limits<double>::infinity();
+  auto need = [&](const Vec3& q) { h_min = std::max(h_min, (q.x - 1.0) * std::sin(alpha) - q.z * std::cos(alpha)); };
+  for (std::size_t n = 0; n < lat.size(); ++n) {
+    need(lat.control[n]);
+    need(lat.left[n]);
+    need(lat.right[n]);
   }
-  // The semi-infinite closure runs along the free stream; a flat wake in
-  // the chord plane is closed in the chord plane (its legs stay straight).
+  for (const Vec3& q : lat.te_left) need(q);
+  for (const Vec3& q : lat.te_right) need(q);
+  need({1.0 + g.trailing_edge_extra(g.semi_span), g.semi_span, 0.0});  // tip trailing edge
+  if (!(*op.height_over_span * g.span > h_min)) {
+    std::ostringstream msg;
+    msg.precision(6);
+    msg << "flight.height_over_span = " << *op.height_over_span << " puts part of the wing at or below the ground at"
+        << " alpha = " << op.alpha_deg << " deg: the minimum h/b for this planform, flaps and alpha is "
+        << h_min / g.span;
+    throw InputError(msg.str());
+  }
+  // GEOM: HOVB = HOVB*BCROP (height at the root TE), SECDIS = HOVB/sin a.
+  images.ground = make_ground_plane(*op.height_over_span * g.span, alpha, m.exact_ground_image);
+  return images;
+}
+
+// The semi-infinite closure runs along the free stream; a flat wake in the
+// chord plane is closed in the chord plane (its legs stay straight).
+WakeClosure wake_closure(const Case& c, double alpha) {
+  const Model& m = c.model;
   const bool chord_plane = c.wake.model == WakeModel::flat && !m.flat_wake_along_freestream;
-  const WakeClosure closure{m.wake_semi_infinite,
-                            chord_plane && m.wake_semi_infinite ? Vec3{1.0, 0.0, 0.0}
-                                                                : Vec3{std::cos(alpha), 0.0, std::sin(alpha)}};
-  const double wakdel = wake_node_spacing(c) / cr;
-  s.wake = make_flat_wake(lat, c.wake.nodes, wakdel, m.flat_wake_along_freestream ? std::tan(alpha) : 0.0);
+  return {m.wake_semi_infinite, chord_plane && m.wake_semi_infinite ? Vec3{1.0, 0.0, 0.0}
+                                                                    : Vec3{std::cos(alpha), 0.0, std::sin(alpha)}};
+}
 
-  // CNDNS2: DELTS = atan(DZDX); DELTD is zero for the first assembly (legacy).
-  std::vector<double> slopes(lat.size());
-  for (std::size_t i = 0; i < lat.size(); ++i) slopes[i] = std::atan(lat.dzdx[i]);
-  std::vector<double> deltd = m.first_pass_deflected_normals ? slopes : std::vector<double>(lat.size(), 0.0);
-  const Eigen::VectorXd rhs = right_hand_side(slopes, alpha, di);
+// What one wake pass (phase 2) leaves for the loads.
+struct WakePass {
+  StationVelocities vel;  // at the wake stations, of the wake gamma was solved with
+  Wake solved_wake;       // that wake (kept only when the loads need the near field)
+  double max_angle = 0.0;  // largest node angle of the pass (rad)
+  bool converged = false;
+  bool last = false;  // NCOUNT reached NCMAX: no further pass
+};
 
-  // NCMAX: the listing's 19 = 2 * 10 - 1; a flat wake stops at NCOUNT = 2.
-  const int ncmax = c.wake.model == WakeModel::flat ? 2 : 2 * wake_max_iterations(c) - 1;
-  // COD = (PI/180.0)*.01 with a default-REAL literal.
-  const double cod = (kPi / 180.0) * static_cast<double>(static_cast<float>(c.wake.tolerance_deg));
-  WakeRelaxer relaxer(lat.nspan, c.wake.nodes, cod);
-  // The matrix is alpha-independent for a flat wake in free air without an
-  // alpha-dependent closure: reuse its factorisation across alphas.
-  const bool reusable = cache && c.wake.model == WakeModel::flat && !images.ground && !closure.enabled;
-  FactorizationCache::Entry* cached = reusable ? cache->find(op.flap_deflections_deg) : nullptr;
-  std::optional<InfluenceAssembler> assembler;
-  DenseSolver local_solver;
-  // Reference fast path (influence.hpp, solver.hpp refine): wing part of the
-  // matrix kept, factor once, later wake iterations by refinement.
-  const bool fast = m.variant == Variant::reference;
-  std::optional<FastInfluence> fast_assembler;
-  Eigen::MatrixXd a_fast;
-  const double core = m.wake_vortex_core ? c.wake.core_radius : 0.0;  // root chords
-  // Model::kernel_cutoffs_relative (Q23): scale-free kernel cut-offs.
-  const KernelCutoffs influence_cut = m.kernel_cutoffs_relative ? kRelativeCutoffs : kInfluenceCutoffs;
-  const KernelCutoffs wake_cut = m.kernel_cutoffs_relative ? kRelativeCutoffs : kWakeCutoffs;
-  PhaseTimes& times = s.times;
-  auto stations = [&](const Wake& w, const Eigen::VectorXd& gam) {
-    PhaseTimer t(times.wake_velocities_s);
-    return fast ? station_velocities_fast(lat, w, images, gam, m.wake_velocity_all_bound_vortices, closure, core,
-                                          wake_cut)
-                : station_velocities(lat, w, images, gam, m.wake_velocity_all_bound_vortices, closure);
-  };
-  auto induced_by = [&](const ImageSet& set, const Wake& w, const Eigen::VectorXd& gam, std::span<const Vec3> pts,
-                        std::span<const int> ex) {
-    PhaseTimer t(times.loads_s);
-    return fast ? induced_velocities_fast(lat, w, set, gam, closure, pts, ex, wake_cut)
-                : induced_velocities(lat, w, set, gam, closure, pts, ex);
-  };
-  auto induced = [&](const Wake& w, const Eigen::VectorXd& gam, std::span<const Vec3> pts, std::span<const int> ex) {
-    return induced_by(images, w, gam, pts, ex);
-  };
+// One operating point from the flat starting wake to the loads: the
+// listing's NCOUNT loop of phase 1 (influence matrix, factorisation,
+// circulation) and phase 2 (wake velocities, node moves), then the loads.
+class PointPipeline {
+ public:
+  PointPipeline(const Case& c, const OperatingPoint& op, FactorizationCache* cache, PointSolution& s)
+      : c_(c), op_(op), m_(c.model), s_(s), g_(s.planform), lat_(s.lattice), times_(s.times),
+        alpha_((kPi / 180.0) * op.alpha_deg), di_(s.planform.dihedral_rad),
+        images_(ground_images(op, s.planform, s.lattice, alpha_, c.model)), closure_(wake_closure(c, alpha_)),
+        // NCMAX: the listing's 19 = 2 * 10 - 1; a flat wake stops at NCOUNT = 2.
+        ncmax_(c.wake.model == WakeModel::flat ? 2 : 2 * wake_max_iterations(c) - 1),
+        // COD = (PI/180.0)*.01 with a default-REAL literal.
+        relaxer_(s.lattice.nspan, c.wake.nodes,
+                 (kPi / 180.0) * static_cast<double>(static_cast<float>(c.wake.tolerance_deg))),
+        cache_(cache),
+        // The matrix is alpha-independent for a flat wake in free air without
+        // an alpha-dependent closure: reuse its factorisation across alphas.
+        reusable_(cache && c.wake.model == WakeModel::flat && !images_.ground && !closure_.enabled),
+        cached_(reusable_ ? cache->find(op.flap_deflections_deg) : nullptr),
+        // Reference fast path (influence.hpp, solver.hpp refine): wing part
+        // of the matrix kept, factor once, later wake iterations by refinement.
+        fast_(c.model.variant == Variant::reference),
+        core_(c.model.wake_vortex_core ? c.wake.core_radius : 0.0),  // root chords
+        // Model::kernel_cutoffs_relative (Q23): scale-free kernel cut-offs.
+        influence_cut_(c.model.kernel_cutoffs_relative ? kRelativeCutoffs : kInfluenceCutoffs),
+        wake_cut_(c.model.kernel_cutoffs_relative ? kRelativeCutoffs : kWakeCutoffs) {
+    const double wakdel = wake_node_spacing(c) / c.planform.root_chord;
+    s_.wake = make_flat_wake(lat_, c.wake.nodes, wakdel, m_.flat_wake_along_freestream ? std::tan(alpha_) : 0.0);
+    // CNDNS2: DELTS = atan(DZDX); DELTD is zero for the first assembly (legacy).
+    slopes_.resize(lat_.size());
+    for (std::size_t i = 0; i < lat_.size(); ++i) slopes_[i] = std::atan(lat_.dzdx[i]);
+    deltd_ = m_.first_pass_deflected_normals ? slopes_ : std::vector<double>(lat_.size(), 0.0);
+    rhs_ = right_hand_side(slopes_, alpha_, di_);
+    // Reference tracing (Model::wake_traced_node_to_node): arc-length steps,
+    // ground safeguard, full steps (TraceOptions::relaxation = 1).
+    trace_.arc_length = m_.wake_traced_node_to_node;
+    trace_.ground = images_.ground ? &*images_.ground : nullptr;
+  }
 
-  // Reference tracing (Model::wake_traced_node_to_node): arc-length steps,
-  // ground safeguard, full steps (TraceOptions::relaxation = 1).
-  TraceOptions trace;
-  trace.arc_length = m.wake_traced_node_to_node;
-  trace.ground = images.ground ? &*images.ground : nullptr;
-
-  // Factor `a` into the cache entry (reusable) or the local solver; record
-  // rcond and the factorisation time.
-  auto factor = [&](const Eigen::MatrixXd& a, int ncount) -> const DenseSolver* {
-    DenseSolver& target = reusable ? cache->add(op.flap_deflections_deg).solver : local_solver;
-    {
-      PhaseTimer t(times.factorisation_s);
-      const SolveStatus fs = target.factorize(a, fast);  // the reference equilibrates (solver.hpp)
-      if (!fs.ok) throw AnalysisError("solve at NCOUNT " + std::to_string(ncount) + ": " + fs.message);
-      s.rcond = fs.rcond;
-    }
-    ++times.factorisations;
-    if (reusable) cache->find(op.flap_deflections_deg)->rcond = s.rcond;
-    return &target;
-  };
-
-  int ncount = 0;
-  for (;;) {
-    // Phase 1.
-    ++ncount;
-    const DenseSolver* solver = &local_solver;
-    if (cached) {
-      solver = &cached->solver;
-      s.rcond = cached->rcond;
-    } else if (fast) {
+  // Phase 1 (NCOUNT odd): the influence matrix of the current wake, its
+  // factorisation (or a refinement of the last one), the circulation.
+  void solve_circulation(int ncount) {
+    solver_ = &local_solver_;
+    if (cached_) {
+      solver_ = &cached_->solver;
+      s_.rcond = cached_->rcond;
+    } else if (fast_) {
       {
-        PhaseTimer t(times.influence_s);
-        if (!fast_assembler || !fast_assembler->matches(deltd)) {
-          fast_assembler.emplace(lat, images, deltd, di, influence_cut);
-          local_solver = DenseSolver{};  // new normals: factor again
+        PhaseTimer t(times_.influence_s);
+        if (!fast_assembler_ || !fast_assembler_->matches(deltd_)) {
+          fast_assembler_.emplace(lat_, images_, deltd_, di_, influence_cut_);
+          local_solver_ = DenseSolver{};  // new normals: factor again
         }
-        fast_assembler->matrix(s.wake, closure, a_fast);
+        fast_assembler_->matrix(s_.wake, closure_, a_fast_);
         // A flat wake is assembled once: free the kept wing part before the
         // LU copies the matrix (peak 2 N^2 doubles instead of 3).
-        if (c.wake.model == WakeModel::flat) fast_assembler.reset();
+        if (c_.wake.model == WakeModel::flat) fast_assembler_.reset();
       }
       bool refined = false;
-      if (local_solver.factorized() && !reusable) {
-        PhaseTimer t(times.solve_s);
-        Eigen::VectorXd x = s.gamma;
+      if (local_solver_.factorized() && !reusable_) {
+        PhaseTimer t(times_.solve_s);
+        Eigen::VectorXd x = s_.gamma;
         int steps = 0;
-        if (local_solver.refine(a_fast, rhs, x, steps).ok) {
-          s.gamma = std::move(x);
+        if (local_solver_.refine(a_fast_, rhs_, x, steps).ok) {
+          s_.gamma = std::move(x);
           refined = true;
         }
-        times.refinement_steps += steps;
+        times_.refinement_steps += steps;
       }
       if (!refined) {
-        solver = factor(a_fast, ncount);
-        PhaseTimer t(times.solve_s);
-        const SolveStatus ss = solver->solve(rhs, s.gamma);
+        solver_ = factor(a_fast_, ncount);
+        PhaseTimer t(times_.solve_s);
+        const SolveStatus ss = solver_->solve(rhs_, s_.gamma);
         if (!ss.ok) throw AnalysisError("solve at NCOUNT " + std::to_string(ncount) + ": " + ss.message);
       }
     } else {
-      if (!assembler) assembler.emplace(lat, images);
+      if (!assembler_) assembler_.emplace(lat_, images_);
       Eigen::MatrixXd a;
       {
-        PhaseTimer t(times.influence_s);
-        a = assembler->matrix(s.wake, deltd, di, closure);
+        PhaseTimer t(times_.influence_s);
+        a = assembler_->matrix(s_.wake, deltd_, di_, closure_);
       }
-      solver = factor(a, ncount);
+      solver_ = factor(a, ncount);
     }
-    deltd = slopes;
-    if (cached || !fast) {
-      PhaseTimer t(times.solve_s);
-      const SolveStatus ss = solver->solve(rhs, s.gamma);
+    deltd_ = slopes_;
+    if (cached_ || !fast_) {
+      PhaseTimer t(times_.solve_s);
+      const SolveStatus ss = solver_->solve(rhs_, s_.gamma);
       if (!ss.ok) throw AnalysisError("solve at NCOUNT " + std::to_string(ncount) + ": " + ss.message);
     }
-    if (observer && *observer) (*observer)((ncount + 1) / 2, lat, s.wake, s.gamma);
-    // Phase 2.
-    ++ncount;
-    const StationVelocities vel = stations(s.wake, s.gamma);
-    const bool check = ncount < ncmax;
-    double max_angle = 0.0;
+  }
+
+  // Phase 2 (NCOUNT even): velocities at the wake stations, every node moved
+  // along them, the convergence test.
+  WakePass relax_wake(int ncount) {
+    WakePass w;
+    w.vel = stations(s_.wake, s_.gamma);
+    const bool check = ncount < ncmax_;
     // The loads belong to the wake gamma was solved with (before this move).
-    const bool full_force = m.potential_force_near_field;
-    const bool near_field = m.suction_from_near_field_thrust || full_force;
-    const Wake solved_wake = near_field ? s.wake : Wake{};
-    bool done = false;
+    if (near_field()) w.solved_wake = s_.wake;
     {
-      PhaseTimer t(times.wake_update_s);
-      done = relaxer.pass(s.wake, vel, alpha, m.wake_traced_node_to_node, check, max_angle,
-                          m.wake_convergence_all_nodes, trace);
+      PhaseTimer t(times_.wake_update_s);
+      w.converged = relaxer_.pass(s_.wake, w.vel, alpha_, m_.wake_traced_node_to_node, check, w.max_angle,
+                                  m_.wake_convergence_all_nodes, trace_);
     }
     // No automatic under-relaxation: with the vortex core the full step
     // converges; relaxing (positions or directions) was measured to slow
     // the iteration down or stall it (docs/performance.md).
-    if (done || !check) {
-      std::vector<double> wi(static_cast<std::size_t>(lat.nspan));
-      std::vector<Vec3> le_points;
-      std::vector<int> le_strip;
-      std::vector<Vec3> bound_velocity;  // induced at the bound-vortex midpoints
-      if (near_field) {
-        // Midpoints of the bound vortices (the Kutta-Joukowski force points).
-        for (std::size_t q = 0; q < lat.size(); ++q) {
-          le_points.push_back(0.5 * (lat.left[q] + lat.right[q]));
-          le_strip.push_back(-1);
-        }
-        bound_velocity = induced(solved_wake, s.gamma, le_points, le_strip);
+    w.last = !check;
+    return w;
+  }
+
+  // The loads of the last solve (LOADS, VORLIFT), the wake record and the
+  // finiteness check. `ncount` = NCOUNT of the last wake pass.
+  void compute_point_loads(const WakePass& w, int ncount) {
+    NearField nf;
+    if (near_field()) nf = near_field_velocities(w.solved_wake);
+    std::vector<double> wi(static_cast<std::size_t>(lat_.nspan));
+    if (m_.suction_from_near_field_thrust) {
+      wi = mean_strip_downwash(lat_, s_.gamma, nf.bound_velocity);
+    } else {
+      for (std::size_t j = 0; j < wi.size(); ++j) wi[j] = -(w.vel[j][0].z + w.vel[j + 1][0].z) / 2.0;
+    }
+    std::optional<UnitSolution> unit;
+    if (m_.zero_alpha_limits && std::sin(alpha_) == 0.0) unit = unit_alpha_solution(w, nf);
+    const double cr = c_.planform.root_chord;
+    MomentReference ref{c_.reference.moment_x / cr, c_.reference.chord.value_or(cr) / cr};
+    {
+      PhaseTimer t(times_.loads_s);
+      s_.loads = compute_loads(lat_, g_, s_.gamma, wi, alpha_, ref, m_, unit ? &*unit : nullptr,
+                               m_.potential_force_near_field ? std::span<const Vec3>(nf.bound_velocity)
+                                                             : std::span<const Vec3>());
+    }
+    s_.wake_record = {c_.wake.model, ncount / 2, w.converged, residual_deg(w), relaxer_.ground_safeguard_nodes()};
+    for (double v : {s_.loads.CL, s_.loads.CM, s_.loads.Kp, s_.loads.Kv})
+      if (!std::isfinite(v)) throw AnalysisError("non-finite load coefficient");
+  }
+
+  static double residual_deg(const WakePass& w) { return w.max_angle * 180.0 / kPi; }
+
+ private:
+  // Velocities at the bound-vortex midpoints (the Kutta-Joukowski force
+  // points), for the near-field suction and force.
+  struct NearField {
+    std::vector<Vec3> le_points;
+    std::vector<int> le_strip;
+    std::vector<Vec3> bound_velocity;  // induced at the bound-vortex midpoints
+  };
+
+  bool near_field() const {
+    return m_.suction_from_near_field_thrust || m_.potential_force_near_field;
+  }
+
+  NearField near_field_velocities(const Wake& solved_wake) {
+    NearField nf;
+    for (std::size_t q = 0; q < lat_.size(); ++q) {
+      nf.le_points.push_back(0.5 * (lat_.left[q] + lat_.right[q]));
+      nf.le_strip.push_back(-1);
+    }
+    nf.bound_velocity = induced(solved_wake, s_.gamma, nf.le_points, nf.le_strip);
+    return nf;
+  }
+
+  // Kp, Kv at sin a = 0 (Model::zero_alpha_limits): the circulation of unit
+  // d(alpha) and its WI. Linearisation: d(rhs)/d(alpha) = cos(alpha - DELTS)
+  // cos(DI).
+  UnitSolution unit_alpha_solution(const WakePass& w, const NearField& nf) {
+    Eigen::VectorXd drhs(rhs_.size());
+    for (std::size_t i = 0; i < slopes_.size(); ++i)
+      drhs(static_cast<Eigen::Index>(i)) = std::cos(alpha_ - slopes_[i]) * std::cos(di_);
+    UnitSolution unit;
+    SolveStatus us;
+    if (fast_ && !cached_) {
+      // The factorisation may belong to an earlier wake iteration: solve
+      // with the current matrix (refinement, else a fresh factorisation).
+      int steps = 0;
+      unit.gamma = Eigen::VectorXd();
+      us = local_solver_.refine(a_fast_, drhs, unit.gamma, steps);
+      if (!us.ok) {
+        us = local_solver_.factorize(a_fast_, true);
+        if (us.ok) us = local_solver_.solve(drhs, unit.gamma);
       }
-      if (m.suction_from_near_field_thrust) {
-        wi = mean_strip_downwash(lat, s.gamma, bound_velocity);
-      } else {
-        for (std::size_t j = 0; j < wi.size(); ++j) wi[j] = -(vel[j][0].z + vel[j + 1][0].z) / 2.0;
-      }
-      std::optional<UnitSolution> unit;
-      if (m.zero_alpha_limits && std::sin(alpha) == 0.0) {
-        // Linearisation: d(rhs)/d(alpha) = cos(alpha - DELTS) cos(DI).
-        Eigen::VectorXd drhs(rhs.size());
-        for (std::size_t i = 0; i < slopes.size(); ++i)
-          drhs(static_cast<Eigen::Index>(i)) = std::cos(alpha - slopes[i]) * std::cos(di);
-        unit.emplace();
-        SolveStatus us;
-        if (fast && !cached) {
-          // The factorisation may belong to an earlier wake iteration: solve
-          // with the current matrix (refinement, else a fresh factorisation).
-          int steps = 0;
-          unit->gamma = Eigen::VectorXd();
-          us = local_solver.refine(a_fast, drhs, unit->gamma, steps);
-          if (!us.ok) {
-            us = local_solver.factorize(a_fast, true);
-            if (us.ok) us = local_solver.solve(drhs, unit->gamma);
-          }
-        } else {
-          us = solver->solve(drhs, unit->gamma);
-        }
-        if (!us.ok) throw AnalysisError("unit-alpha solve: " + us.message);
-        unit->wi.assign(wi.size(), 0.0);
-        if (m.suction_from_near_field_thrust) {
-          unit->wi = mean_strip_downwash(lat, unit->gamma, induced(solved_wake, unit->gamma, le_points, le_strip));
-        } else {
-          const StationVelocities v1 = stations(solved_wake.left.empty() ? s.wake : solved_wake, unit->gamma);
-          for (std::size_t j = 0; j < wi.size(); ++j) unit->wi[j] = -(v1[j][0].z + v1[j + 1][0].z) / 2.0;
-        }
-      }
-      MomentReference ref{c.reference.moment_x / cr, c.reference.chord.value_or(cr) / cr};
-      {
-        PhaseTimer t(times.loads_s);
-        s.loads = compute_loads(lat, g, s.gamma, wi, alpha, ref, m, unit ? &*unit : nullptr,
-                                full_force ? std::span<const Vec3>(bound_velocity) : std::span<const Vec3>());
-      }
-      s.wake_record = {c.wake.model, ncount / 2, done, max_angle * 180.0 / kPi, relaxer.ground_safeguard_nodes()};
-      for (double v : {s.loads.CL, s.loads.CM, s.loads.Kp, s.loads.Kv})
-        if (!std::isfinite(v)) throw AnalysisError("non-finite load coefficient");
+    } else {
+      us = solver_->solve(drhs, unit.gamma);
+    }
+    if (!us.ok) throw AnalysisError("unit-alpha solve: " + us.message);
+    unit.wi.assign(static_cast<std::size_t>(lat_.nspan), 0.0);
+    if (m_.suction_from_near_field_thrust) {
+      unit.wi = mean_strip_downwash(lat_, unit.gamma, induced(w.solved_wake, unit.gamma, nf.le_points, nf.le_strip));
+    } else {
+      const StationVelocities v1 = stations(w.solved_wake.left.empty() ? s_.wake : w.solved_wake, unit.gamma);
+      for (std::size_t j = 0; j < unit.wi.size(); ++j) unit.wi[j] = -(v1[j][0].z + v1[j + 1][0].z) / 2.0;
+    }
+    return unit;
+  }
+
+  StationVelocities stations(const Wake& w, const Eigen::VectorXd& gam) {
+    PhaseTimer t(times_.wake_velocities_s);
+    return fast_ ? station_velocities_fast(lat_, w, images_, gam, m_.wake_velocity_all_bound_vortices, closure_, core_,
+                                           wake_cut_)
+                 : station_velocities(lat_, w, images_, gam, m_.wake_velocity_all_bound_vortices, closure_);
+  }
+
+  std::vector<Vec3> induced(const Wake& w, const Eigen::VectorXd& gam, std::span<const Vec3> pts,
+                            std::span<const int> ex) {
+    PhaseTimer t(times_.loads_s);
+    return fast_ ? induced_velocities_fast(lat_, w, images_, gam, closure_, pts, ex, wake_cut_)
+                 : induced_velocities(lat_, w, images_, gam, closure_, pts, ex);
+  }
+
+  // Factor `a` into the cache entry (reusable) or the local solver; record
+  // rcond and the factorisation time.
+  const DenseSolver* factor(const Eigen::MatrixXd& a, int ncount) {
+    DenseSolver& target = reusable_ ? cache_->add(op_.flap_deflections_deg).solver : local_solver_;
+    {
+      PhaseTimer t(times_.factorisation_s);
+      const SolveStatus fs = target.factorize(a, fast_);  // the reference equilibrates (solver.hpp)
+      if (!fs.ok) throw AnalysisError("solve at NCOUNT " + std::to_string(ncount) + ": " + fs.message);
+      s_.rcond = fs.rcond;
+    }
+    ++times_.factorisations;
+    if (reusable_) cache_->find(op_.flap_deflections_deg)->rcond = s_.rcond;
+    return &target;
+  }
+
+  const Case& c_;
+  const OperatingPoint& op_;
+  const Model& m_;
+  PointSolution& s_;
+  const PlanformGeometry& g_;
+  Lattice& lat_;
+  PhaseTimes& times_;
+  const double alpha_, di_;
+  const ImageSet images_;
+  const WakeClosure closure_;
+  const int ncmax_;
+  WakeRelaxer relaxer_;
+  FactorizationCache* const cache_;
+  const bool reusable_;
+  FactorizationCache::Entry* const cached_;
+  const bool fast_;
+  const double core_;
+  const KernelCutoffs influence_cut_, wake_cut_;
+  std::vector<double> slopes_, deltd_;
+  Eigen::VectorXd rhs_;
+  TraceOptions trace_;
+  std::optional<InfluenceAssembler> assembler_;
+  DenseSolver local_solver_;
+  std::optional<FastInfluence> fast_assembler_;
+  Eigen::MatrixXd a_fast_;
+  const DenseSolver* solver_ = nullptr;  // of the last phase 1
+};
+
+}  // namespace
+
+// The pipeline of one operating point: geometry, then wake passes (solve
+// the circulation with the current wake, move the wake along the velocities
+// it induces) until the wake converges or the pass cap is reached, then the
+// loads of the last solve.
+PointSolution solve_point(const Case& c, const OperatingPoint& op, FactorizationCache* cache,
+                          const SolveObserver* observer, const WakePassObserver* wake_observer) {
+  check_point(c, op);
+  PointSolution s;
+  build_geometry(c, op, s);
+  PointPipeline pipeline(c, op, cache, s);
+  for (int pass = 1;; ++pass) {
+    const int ncount = 2 * pass - 1;  // the listing's NCOUNT: phase 1 odd, phase 2 even
+    pipeline.solve_circulation(ncount);
+    if (observer && *observer) (*observer)(pass, s.lattice, s.wake, s.gamma);
+    const WakePass w = pipeline.relax_wake(ncount + 1);
+    if (wake_observer && *wake_observer && c.wake.model == WakeModel::relaxed)
+      (*wake_observer)(pass, PointPipeline::residual_deg(w), w.converged);
+    if (w.converged || w.last) {
+      pipeline.compute_point_loads(w, ncount + 1);
       return s;
     }
   }
 }
 
 Result analyze(const Case& c) { return analyze(c, AnalysisHooks{}); }
+
+namespace {
+
+// d(CL)/dx and d(CM)/dx per degree by the central difference of the solves
+// at `lo` and `hi`, `h` degrees either side of the point; an InputError
+// there (the wing touching the ground) gets `context` appended.
+std::pair<double, double> central_difference(const Case& c, const OperatingPoint& lo, const OperatingPoint& hi,
+                                             double h, FactorizationCache& cache, const std::string& context) {
+  Loads l, u;
+  try {
+    l = solve_point(c, lo, &cache).loads;
+    u = solve_point(c, hi, &cache).loads;
+  } catch (const InputError& e) {
+    throw InputError(e.what() + context);
+  }
+  return {(u.CL - l.CL) / (2.0 * h), (u.CM - l.CM) / (2.0 * h)};
+}
+
+// Central differences of CL and CM in alpha and in each flap deflection
+// ([derivatives]), each from two more solves of the point.
+Derivatives point_derivatives(const Case& c, const OperatingPoint& op, FactorizationCache& cache) {
+  Derivatives d;
+  if (c.derivatives.alpha) {
+    const double h = c.derivatives.alpha_step_deg;
+    OperatingPoint lo = op, hi = op;
+    lo.alpha_deg -= h;
+    hi.alpha_deg += h;
+    std::ostringstream why;
+    why << " (that alpha is the sweep point's alpha " << op.alpha_deg
+        << " deg -/+ the derivative step [derivatives] alpha_step_deg = " << h
+        << " deg; a smaller step or a larger h/b avoids it)";
+    const auto [dcl, dcm] = central_difference(c, lo, hi, h, cache, why.str());
+    d.dCL_dalpha_per_deg = dcl;
+    d.dCM_dalpha_per_deg = dcm;
+  }
+  if (c.derivatives.flaps) {
+    const double h = c.derivatives.flap_step_deg;
+    for (std::size_t f = 0; f < c.flaps.size(); ++f) {
+      OperatingPoint lo = op, hi = op;
+      lo.flap_deflections_deg[f] -= h;
+      hi.flap_deflections_deg[f] += h;
+      std::ostringstream why;
+      why << " (at the flap deflection -/+ the derivative step [derivatives] flap_step_deg = " << h << " deg of flap #"
+          << f << ")";
+      const auto [dcl, dcm] = central_difference(c, lo, hi, h, cache, why.str());
+      d.dCL_ddelta_per_deg.push_back(dcl);
+      d.dCM_ddelta_per_deg.push_back(dcm);
+    }
+  }
+  return d;
+}
+
+}  // namespace
 
 Result analyze(const Case& c, const AnalysisHooks& hooks) {
   throw_if_invalid(c);
@@ -378,53 +534,16 @@ Result analyze(const Case& c, const AnalysisHooks& hooks) {
       observer = [&](int it, const Lattice& l, const Wake& w, const Eigen::VectorXd& g) {
         hooks.on_solve(index, it, l, w, g);
       };
-    const PointSolution s = solve_point(c, op, &cache, &observer);
+    WakePassObserver wake_observer;
+    if (hooks.on_wake_pass)
+      wake_observer = [&](int pass, double residual_deg, bool converged) {
+        hooks.on_wake_pass(index, pass, residual_deg, converged);
+      };
+    const PointSolution s = solve_point(c, op, &cache, &observer, &wake_observer);
     pr.loads = s.loads;
     pr.wake = s.wake_record;
     pr.rcond = s.rcond;
-    if (c.derivatives.alpha || c.derivatives.flaps) {
-      Derivatives d;
-      if (c.derivatives.alpha) {
-        const double h = c.derivatives.alpha_step_deg;
-        OperatingPoint lo = op, hi = op;
-        lo.alpha_deg -= h;
-        hi.alpha_deg += h;
-        Loads l, u;
-        try {
-          l = solve_point(c, lo, &cache).loads;
-          u = solve_point(c, hi, &cache).loads;
-        } catch (const InputError& e) {
-          std::ostringstream os;
-          os << e.what() << " (that alpha is the sweep point's alpha " << op.alpha_deg
-             << " deg -/+ the derivative step [derivatives] alpha_step_deg = " << h
-             << " deg; a smaller step or a larger h/b avoids it)";
-          throw InputError(os.str());
-        }
-        d.dCL_dalpha_per_deg = (u.CL - l.CL) / (2.0 * h);
-        d.dCM_dalpha_per_deg = (u.CM - l.CM) / (2.0 * h);
-      }
-      if (c.derivatives.flaps) {
-        const double h = c.derivatives.flap_step_deg;
-        for (std::size_t f = 0; f < c.flaps.size(); ++f) {
-          OperatingPoint lo = op, hi = op;
-          lo.flap_deflections_deg[f] -= h;
-          hi.flap_deflections_deg[f] += h;
-          Loads l, u;
-          try {
-            l = solve_point(c, lo, &cache).loads;
-            u = solve_point(c, hi, &cache).loads;
-          } catch (const InputError& e) {
-            std::ostringstream os;
-            os << e.what() << " (at the flap deflection -/+ the derivative step [derivatives] flap_step_deg = " << h
-               << " deg of flap #" << f << ")";
-            throw InputError(os.str());
-          }
-          d.dCL_ddelta_per_deg.push_back((u.CL - l.CL) / (2.0 * h));
-          d.dCM_ddelta_per_deg.push_back((u.CM - l.CM) / (2.0 * h));
-        }
-      }
-      pr.derivatives = d;
-    }
+    if (c.derivatives.alpha || c.derivatives.flaps) pr.derivatives = point_derivatives(c, op, cache);
     if (hooks.on_point) hooks.on_point(pr);
     r.points.push_back(std::move(pr));
   }

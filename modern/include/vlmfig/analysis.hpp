@@ -111,6 +111,12 @@ class FactorizationCache;
 using SolveObserver =
     std::function<void(int iteration, const Lattice& lattice, const Wake& wake, const Eigen::VectorXd& gamma)>;
 
+// Called after every wake pass of a point with a relaxed wake (pass = 1,
+// 2, ...; the pass's solve came first): the largest node-direction change of
+// the pass in degrees (the residual WakeConvergence::residual_deg reports
+// for the last pass) and whether the wake passed the convergence test.
+using WakePassObserver = std::function<void(int pass, double residual_deg, bool converged)>;
+
 // Optional hooks of analyze (sweeps: sharding, resume, progress, views).
 struct AnalysisHooks {
   // Compute sweep point `index`? Unset: all. Points not selected are absent
@@ -121,12 +127,15 @@ struct AnalysisHooks {
   // Every solve of point `index` (not of its derivative points).
   std::function<void(std::size_t index, int iteration, const Lattice&, const Wake&, const Eigen::VectorXd&)>
       on_solve;
+  // Every wake pass of point `index` with a relaxed wake (WakePassObserver;
+  // not of its derivative points).
+  std::function<void(std::size_t index, int pass, double residual_deg, bool converged)> on_wake_pass;
 };
 
 // Throws AnalysisError on invalid input or numerical failure.
 PointSolution solve_point(const Case& c, const OperatingPoint& op);
 PointSolution solve_point(const Case& c, const OperatingPoint& op, FactorizationCache* cache,
-                          const SolveObserver* observer = nullptr);
+                          const SolveObserver* observer = nullptr, const WakePassObserver* wake_observer = nullptr);
 Result analyze(const Case& c);
 Result analyze(const Case& c, const AnalysisHooks& hooks);
 GeometrySummary geometry_summary(const Case& c);

@@ -118,30 +118,36 @@ class Progress {
     else std::cerr << line << "\n";
     shown_ = !last;
   }
-  // After each solve of a point's wake iteration (AnalysisHooks::on_solve):
-  // a long point shows its wake passes, and the first long pass gives a
-  // time estimate (printed even without --progress unless --quiet).
-  void wake_pass(std::size_t index, int iteration, int max_iterations) {
+  // After each wake pass of a point with a relaxed wake
+  // (AnalysisHooks::on_wake_pass): a long point shows its passes and their
+  // residual, and the first long pass gives a time estimate (printed even
+  // without --progress unless --quiet). On a terminal the line is
+  // rewritten; otherwise (--progress) every pass prints its line, so a log
+  // holds the residual history of each point.
+  void wake_pass(std::size_t index, int pass, int max_passes, double residual_deg, bool converged,
+                 double tolerance_deg) {
     const auto now = std::chrono::steady_clock::now();
     const auto since = last_event_ == std::chrono::steady_clock::time_point{} ? start_ : last_event_;
     const double pass_s = std::chrono::duration<double>(now - since).count();
     last_event_ = now;
     if (!estimated_ && !quiet_ && pass_s >= 5.0) {
       estimated_ = true;
-      const double point_s = pass_s * max_iterations, left = point_s * static_cast<double>(total_ - done_);
+      const double point_s = pass_s * max_passes, left = point_s * static_cast<double>(total_ - done_);
       clear();
-      std::cerr << "vlmfig: point " << index << ": wake pass " << iteration << " took " << duration(pass_s)
-                << "; at most " << max_iterations << " passes a point (wake.max_iterations): up to "
+      std::cerr << "vlmfig: point " << index << ": wake pass " << pass << " took " << duration(pass_s)
+                << "; at most " << max_passes << " passes a point (wake.max_iterations): up to "
                 << duration(point_s) << " a point, " << duration(left) << " for the " << (total_ - done_)
                 << " points left\n";
       shown_ = false;
     }
     if (!enabled_) return;
-    if (!tty_ && now - last_print_ < std::chrono::seconds(1)) return;
     last_print_ = now;
     const double s = std::chrono::duration<double>(now - start_).count();
+    char res[96];
+    std::snprintf(res, sizeof res, "residual %.3g deg (tolerance %g)", residual_deg, tolerance_deg);
     const std::string line = "vlmfig: " + vlmfig::io::format_progress(done_, total_, this_run_, s) + "; point " +
-                             std::to_string(index) + ": wake pass " + std::to_string(iteration) + " done (" +
+                             std::to_string(index) + ": wake pass " + std::to_string(pass) + "/" +
+                             std::to_string(max_passes) + ": " + res + (converged ? ", converged" : "") + " (" +
                              duration(pass_s) + ")";
     if (tty_) std::cerr << "\r" << line << "\033[K" << std::flush;
     else std::cerr << line << "\n";
@@ -406,15 +412,14 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
                           << panels << " panels): each wake pass assembles and factorises a dense system of that "
                              "size; the time of the first long pass gives an estimate"
                           << (progress_enabled ? "" : " (--progress shows every pass)") << "\n";
-              // Progress inside a point: each wake pass (with the views, if any).
+              // Progress inside a point: each wake pass and its residual.
               progress.set_quiet(o->quiet);
               if (c.wake.model == vlmfig::WakeModel::relaxed) {
-                auto views = std::move(hooks.on_solve);
                 const int max_it = vlmfig::wake_max_iterations(c);
-                hooks.on_solve = [views, &progress, max_it](std::size_t i, int it, const vlmfig::Lattice& l,
-                                                            const vlmfig::Wake& w, const Eigen::VectorXd& g) {
-                  if (views) views(i, it, l, w, g);
-                  progress.wake_pass(i, it, max_it);
+                const double tol = c.wake.tolerance_deg;
+                hooks.on_wake_pass = [&progress, max_it, tol](std::size_t i, int pass, double residual_deg,
+                                                              bool converged) {
+                  progress.wake_pass(i, pass, max_it, residual_deg, converged, tol);
                 };
               }
               // --- views (VIEW) end

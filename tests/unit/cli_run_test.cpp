@@ -370,6 +370,80 @@ TEST(CliSweep, ProgressOnRequestOnly) {
   fs::remove_all(d);
 }
 
+// --progress inside a relaxed point: one line per wake pass with its
+// residual, checked against the result the same run writes: the passes of
+// each point are numbered 1..wake.iterations, the last pass's residual is
+// wake.residual_deg (printed with %.3g) and "converged" marks the last pass
+// exactly when wake.converged. Point 0 (free air) converges in 6 passes in
+// the reference variant; point 1 (h/b 0.1) needs more and stops unconverged
+// at the cap max_iterations = 6.
+TEST(CliSweep, ProgressPrintsTheResidualOfEveryWakePass) {
+  const fs::path d = fresh_dir("progress_wake");
+  const fs::path c = write(d / "case.toml", R"(
+title = "relaxed progress"
+[planform]
+leading_edge_sweep_deg = 70.0
+[lattice]
+chordwise = 5
+spanwise = 4
+[wake]
+model = "relaxed"
+max_iterations = 6
+[flight]
+alpha_deg = 10.0
+height_over_span = ["free", 0.1]
+[model]
+variant = "reference"
+)");
+  const Cli p = run("run " + q(c) + " --progress --format json", d);  // stderr is a file: a line per pass
+  ASSERT_EQ(p.status, 0) << p.err;
+  const nlohmann::json r = nlohmann::json::parse(p.out);
+  ASSERT_EQ(r.at("points").size(), 2u);
+  const std::regex line_re(
+      R"(point ([0-9]+): wake pass ([0-9]+)/([0-9]+): residual ([^ ]+) deg \(tolerance 0\.01\)(, converged)? \()");
+  std::vector<std::vector<std::smatch>> passes(2);
+  std::istringstream err(p.err);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(err, l);) lines.push_back(l);
+  for (const std::string& l : lines) {
+    std::smatch m;
+    if (!std::regex_search(l, m, line_re)) continue;
+    const std::size_t i = std::stoul(m[1].str());
+    ASSERT_LT(i, 2u) << l;
+    passes[i].push_back(m);
+  }
+  bool some_converged = false, some_capped = false;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const nlohmann::json& w = r.at("points")[i].at("wake");
+    const int iterations = w.at("iterations").get<int>();
+    const bool converged = w.at("converged").get<bool>();
+    some_converged = some_converged || converged;
+    some_capped = some_capped || !converged;
+    ASSERT_EQ(passes[i].size(), static_cast<std::size_t>(iterations)) << "point " << i << "\n" << p.err;
+    for (int k = 0; k < iterations; ++k) {
+      const std::smatch& m = passes[i][static_cast<std::size_t>(k)];
+      EXPECT_EQ(std::stoi(m[2].str()), k + 1) << m[0];
+      EXPECT_EQ(m[3].str(), "6") << m[0];  // wake.max_iterations
+      EXPECT_EQ(m[5].matched, converged && k + 1 == iterations) << m[0];
+    }
+    char last[32];
+    std::snprintf(last, sizeof last, "%.3g", w.at("residual_deg").get<double>());
+    EXPECT_EQ(passes[i].back()[4].str(), last) << "point " << i;
+  }
+  // The case exercises both endings (the expectations above are not vacuous).
+  EXPECT_TRUE(some_converged && some_capped) << p.out;
+  // Without --progress (stderr not a terminal) no pass is shown; a flat wake
+  // has no passes to show.
+  const Cli quiet = run("run " + q(c) + " --format json", d);
+  EXPECT_EQ(quiet.err.find("wake pass"), std::string::npos) << quiet.err;
+  EXPECT_EQ(quiet.out, p.out);
+  const fs::path flat = write(d / "flat.toml", kSmall);
+  const Cli f = run("run " + q(flat) + " --progress", d);
+  ASSERT_EQ(f.status, 0) << f.err;
+  EXPECT_EQ(f.err.find("wake pass"), std::string::npos) << f.err;
+  fs::remove_all(d);
+}
+
 TEST(CliInfo, VersionNamesProjectVersionAndRevision) {
   const fs::path d = fresh_dir("version");
   // The project VERSION from the top-level CMakeLists.txt.

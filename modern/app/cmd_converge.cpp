@@ -9,7 +9,7 @@
 #include <iostream>
 #include <memory>
 
-#include "commands.hpp"
+#include "case_command.hpp"
 #include "output.hpp"
 #include "vlmfig/converge.hpp"
 #include "vlmfig/io/toml_reader.hpp"
@@ -39,12 +39,11 @@ std::pair<CLI::App*, Runner> add_converge(CLI::App& app, const Context&) {
       ->capture_default_str();
   cmd->add_option("-o,--output", o->output, "output file (default: stdout); written atomically");
   cmd->add_option("--svg", o->svg, "also write value vs h per quantity (first point) as SVG to this file");
-  cmd->add_option("--variant", o->variant, "override [model] variant")->check(CLI::IsMember({"legacy", "reference"}));
+  add_variant_option(cmd, o->variant);
   return {cmd, [o] {
-            try {
+            return run_case_command("converge", o->case_file, [&] {
               vlmfig::Case c = vlmfig::io::read_case_file(o->case_file);
-              if (o->variant == "legacy") c.model = vlmfig::model_preset(vlmfig::Variant::legacy);
-              if (o->variant == "reference") c.model = vlmfig::model_preset(vlmfig::Variant::reference);
+              apply_variant(c, o->variant);
               const auto lattices = vlmfig::parse_lattice_list(o->lattices);
               Output out(o->output);
               std::unique_ptr<Output> svg;
@@ -53,19 +52,7 @@ std::pair<CLI::App*, Runner> add_converge(CLI::App& app, const Context&) {
               out.commit(o->format == "json" ? vlmfig::write_convergence_json(s) : vlmfig::write_convergence_table(s));
               if (svg) svg->commit(vlmfig::plot::write_convergence_svg(s));
               return 0;
-            } catch (const vlmfig::InputError& e) {
-              std::cerr << "vlmfig converge: " << o->case_file << ": " << e.what() << "\n";
-              return 2;
-            } catch (const OutputError& e) {
-              std::cerr << "vlmfig converge: " << e.what() << "\n";
-              return 2;
-            } catch (const vlmfig::io::CaseError& e) {
-              std::cerr << "vlmfig converge: " << o->case_file << ": " << e.what() << "\n";
-              return 2;
-            } catch (const std::exception& e) {
-              std::cerr << "vlmfig converge: " << e.what() << "\n";
-              return 1;
-            }
+            });
           }};
 }
 VLMFIG_REGISTER_COMMAND(45, add_converge);

@@ -10,7 +10,7 @@
 #include <memory>
 #include <optional>
 
-#include "commands.hpp"
+#include "case_command.hpp"
 #include "output.hpp"
 #include "vlmfig/io/toml_reader.hpp"
 #include "vlmfig/plot/study_plots.hpp"
@@ -66,12 +66,11 @@ std::pair<CLI::App*, Runner> add_trim(CLI::App& app, const Context&) {
       ->capture_default_str();
   cmd->add_option("-o,--output", o->output, "output file (default: stdout); written atomically");
   cmd->add_option("--svg", o->svg, "also write the trim schedule (alpha, delta vs h/b) as SVG to this file");
-  cmd->add_option("--variant", o->variant, "override [model] variant")->check(CLI::IsMember({"legacy", "reference"}));
+  add_variant_option(cmd, o->variant);
   return {cmd, [o] {
-            try {
+            return run_case_command("trim", o->case_file, [&] {
               vlmfig::Case c = vlmfig::io::read_case_file(o->case_file);
-              if (o->variant == "legacy") c.model = vlmfig::model_preset(vlmfig::Variant::legacy);
-              if (o->variant == "reference") c.model = vlmfig::model_preset(vlmfig::Variant::reference);
+              apply_variant(c, o->variant);
               vlmfig::TrimRequest req;
               req.target_CL = o->cl;
               req.max_deflection_deg = o->max_deflection;
@@ -97,19 +96,7 @@ std::pair<CLI::App*, Runner> add_trim(CLI::App& app, const Context&) {
               out.commit(text);
               if (svg) svg->commit(plot);
               return 0;
-            } catch (const vlmfig::InputError& e) {
-              std::cerr << "vlmfig trim: " << o->case_file << ": " << e.what() << "\n";
-              return 2;
-            } catch (const OutputError& e) {
-              std::cerr << "vlmfig trim: " << e.what() << "\n";
-              return 2;
-            } catch (const vlmfig::io::CaseError& e) {
-              std::cerr << "vlmfig trim: " << o->case_file << ": " << e.what() << "\n";
-              return 2;
-            } catch (const std::exception& e) {
-              std::cerr << "vlmfig trim: " << e.what() << "\n";
-              return 1;
-            }
+            });
           }};
 }
 VLMFIG_REGISTER_COMMAND(40, add_trim);

@@ -25,42 +25,19 @@
 #include <thread>
 
 #include "../support/scratch.hpp"
+#include "cli_process.hpp"
 #include "test_util.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
-struct Cli {
-  int status;  // exit code, or 128 + signal
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-fs::path write(const fs::path& p, const std::string& text) {
-  std::ofstream(p, std::ios::binary) << text;
-  return p;
-}
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+using vlmfig_test::Cli;
+using vlmfig_test::q;
+using vlmfig_test::slurp;
+using vlmfig_test::write;
 
 // `sh -c SCRIPT` with stdout captured; stderr to dir/stderr.txt.
-Cli shell(const std::string& script, const fs::path& dir) {
-  const fs::path err = dir / "stderr.txt";
-  const std::string cmd = "( " + script + " ) 2>" + q(err);
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while (p && (n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  const int st = p ? pclose(p) : -1;
-  Cli c{WIFEXITED(st) ? WEXITSTATUS(st) : -1, out, slurp(err)};
-  fs::remove(err);
-  return c;
-}
+Cli shell(const std::string& script, const fs::path& dir) { return vlmfig_test::run_sh("( " + script + " )", dir); }
 std::string cli() { return q(VLMFIG_CLI); }
 
 const char* kCase = R"(

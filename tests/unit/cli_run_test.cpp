@@ -18,23 +18,17 @@
 #include <sstream>
 #include <thread>
 
+#include "cli_process.hpp"
 #include "test_util.hpp"
 #include "../support/scratch.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
-struct Cli {
-  int status;
-  std::string out, err;  // stdout, stderr
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using vlmfig_test::Cli;
+using vlmfig_test::q;
+using vlmfig_test::slurp;
+using vlmfig_test::write;
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = vlmfig_test::process_scratch() / name;
@@ -44,25 +38,8 @@ fs::path fresh_dir(const std::string& name) {
 }
 
 Cli run(const std::string& args, const fs::path& dir) {
-  const fs::path err = dir / "stderr.txt";
-  const std::string cmd = std::string("'") + VLMFIG_CLI + "' " + args + " 2>'" + err.string() + "'";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while (p && (n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  const int st = p ? pclose(p) : -1;
-  Cli c{WIFEXITED(st) ? WEXITSTATUS(st) : -1, out, slurp(err)};
-  fs::remove(err);
-  return c;
+  return vlmfig_test::run_sh(std::string("'") + VLMFIG_CLI + "' " + args, dir);
 }
-
-fs::path write(const fs::path& p, const std::string& text) {
-  std::ofstream(p, std::ios::binary) << text;
-  return p;
-}
-
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 
 // 3 heights x 3 alphas, flat wake: fast, and 9 points split unevenly by 2
 // and 4 shards.

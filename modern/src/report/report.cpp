@@ -631,6 +631,45 @@ void extra_plots(Runner& runner, const std::vector<DataSetComparison>& comps, co
   }
 }
 
+// A row's own discretisation error (validation.hpp RowDiscretisation).
+std::string row_disc_text(const ComparedPoint& p, Engine e) {
+  if (!p.disc) return "none (no lattice: planform geometry)";
+  const RowDiscretisation& d = *p.disc;
+  if (!d.error_abs) return "not computed";
+  std::string v;
+  for (std::size_t i = 0; i < d.values.size() && i < d.lattices.size(); ++i)
+    v += (i ? ", " : "") + std::to_string(d.lattices[i].chordwise) + "x" + std::to_string(d.lattices[i].spanwise) +
+         " " + fm("%.5g", d.values[i]);
+  return fm("%.2g", *d.error_abs) + " (" + v + "; " + d.scheme + (e == Engine::port ? "; legacy variant's lattices" : "") +
+         ")";
+}
+
+// Largest relative row error of a run and where, the median, the count.
+std::string row_disc_summary(const EngineRun& r) {
+  std::vector<double> rel;
+  double worst = -1.0;
+  std::string where;
+  int missing = 0;
+  for (const auto& p : r.points) {
+    if (!p.ok || !p.disc) continue;
+    if (!p.disc->error_abs || p.model == 0.0) {
+      ++missing;
+      continue;
+    }
+    const double e = *p.disc->error_abs / std::fabs(p.model);
+    rel.push_back(e);
+    if (e > worst) {
+      worst = e;
+      where = p.label;
+    }
+  }
+  if (rel.empty()) return "per row: none computed";
+  std::sort(rel.begin(), rel.end());
+  return "per row (section 2, " + std::to_string(rel.size()) + " rows" +
+         (missing ? ", " + std::to_string(missing) + " not computed" : std::string()) + "): median " +
+         fm("%.2g", 100.0 * rel[rel.size() / 2]) + " %, largest " + fm("%.2g", 100.0 * worst) + " % (" + where + ")";
+}
+
 }  // namespace
 
 std::filesystem::path find_repository_root(const std::filesystem::path& start) {
@@ -746,7 +785,23 @@ std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
         "1.25 for large ones) and Fs = "
      << fm("%.2f", kSafetyFactorThree)
      << " (Roache's two-lattice estimate with Fs = " << fm("%.1f", kSafetyFactorTwo)
-     << " where the sequence has no limit), with the study's verdict; the wake residual of that point; and whether "
+     << " where the sequence has no limit), with the study's verdict (it tests the asymptotic range, which three "
+        "lattices cannot); every row's own discretisation error (summarised here, listed row by row in section 2): "
+        "the row's quantity at its own alpha, h/b and flap, computed exactly as compared, on a triple of similar "
+        "lattices: below "
+     << kRowTripleFinerBelow
+     << " panels (n, 2n, 3n), the run's lattice the coarsest, error Fs |f - f_ext|; from "
+     << kRowTripleFinerBelow
+     << " panels (n/2, 3n/4, n) rounded, the run's lattice the finest, error Roache's GCI_fine (Fs "
+     << fm("%.2f", kSafetyFactorThree)
+     << ", Celik's observed order); a triple without a limit (oscillating or diverging), or whose observed order "
+        "is outside "
+     << fm("%.1f", kRowOrderMin) << ".." << fm("%.1f", kRowOrderMax)
+     << " (Eca and Hoekstra's range for the Fs 1.25 estimate: a lower p makes r^p - 1 small and the estimate "
+        "unbounded), gets Roache's two-lattice "
+        "estimate of the run's lattice and its neighbour (Fs "
+     << fm("%.1f", kSafetyFactorTwo)
+     << ", first order assumed); the wake residual of the representative point; and whether "
         "the data set informed a modelling choice (`[development]` in its dataset.toml: *used in development* is "
         "not independent evidence for the choice it informed; *held out* is).\n\n"
         "| data set | engine | set-up | lattice | data uncertainty | discretisation: quantity, point, error on this "
@@ -763,6 +818,7 @@ std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
       md << "| " << c.ds->id << " | " << engine_name(r.engine) << " | " << esc(r.setup) << " | " << esc(b.lattice)
          << " | " << esc(b.data_uncertainty) << " | "
          << (d.computed ? esc(d.quantity + ", " + d.where + ": " + d.note + "; lattices " + d.lattices) : esc(d.note))
+         << "; " << esc(row_disc_summary(r))
          << " | " << esc(b.wake.empty() ? std::string("-") : b.wake) << " | " << esc(development_text(*c.ds)) << " |\n";
     }
   }
@@ -841,6 +897,19 @@ std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
              << " | " << esc(p->reason) << " |\n";
         md << "\n";
       }
+      md << "Every row with its own budget (data uncertainty as the source states it, part of tol; the "
+            "discretisation error of this row's value on the run's lattice from the row's own lattice triple, "
+            "section 1.1; the wake state of its run):\n\n"
+            "| row | data | data unc. | model | error | tol | discretisation error on the run's lattice (triple: "
+            "values; estimate) | wake |\n|---|---|---|---|---|---|---|---|\n";
+      for (const auto& p : r.points) {
+        if (!p.ok) continue;
+        md << "| " << esc(p.label) << (p.separate ? " (separately)" : "") << " | " << fm("%.5g", p.data) << " | "
+           << fm("%.2g", p.data_unc) << " | " << fm("%.5g", p.model) << " | " << fm("%+.3g", p.model - p.data)
+           << " | " << fm("%.3g", p.tol) << " | " << esc(row_disc_text(p, r.engine)) << " | "
+           << esc(p.wake.empty() ? std::string("-") : p.wake) << " |\n";
+      }
+      md << "\n";
     }
     // Plots for CL(alpha) experiments: one per aspect ratio.
     if (ds.kind == "experiment" && !c.runs.empty()) {
@@ -947,7 +1016,7 @@ std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
     if (!e.computed) return "-";
     return e.pass ? "reproduced" : "not reproduced";
   };
-  std::map<std::string, std::string> evidence;
+  std::map<std::string, std::string> evidence, right;
   if (claims_ds) {
     const auto f = claims_ds->dir / "reference_reversals.toml";
     if (std::filesystem::exists(f)) {
@@ -955,7 +1024,11 @@ std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
       if (const auto* arr = t["reversal"].as_array())
         for (const auto& n : *arr)
           if (const auto* r = n.as_table())
-            evidence[(*r)["id"].value_or(std::string())] = (*r)["evidence"].value_or(std::string());
+          {
+            const std::string id = (*r)["id"].value_or(std::string());
+            evidence[id] = (*r)["evidence"].value_or(std::string());
+            right[id] = (*r)["right"].value_or(std::string());
+          }
     }
   }
   int ref_computed = 0, ref_fail = 0;
@@ -987,18 +1060,22 @@ std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
         "A claim the port reproduces and the reference does not (or the reverse). Which is right is decided by "
         "evidence outside the two engines: the 1990 quirk behind the difference, a peer program, a closed form "
         "(`validation_data/paper_claims/reference_reversals.toml`, one `[[reversal]]` with `id` and `evidence` per "
-        "claim; \"not recorded\" until someone has examined it).\n\n";
+        "claim; \"not recorded\" until someone has examined it; `right` says which engine the evidence supports: port, "
+        "reference, both (the claim describes the 1990 model, which the reference replaces) or undecided, with "
+        "why). Every number quoted there is a data value of validation_data/, a number of this report or of "
+        "docs/variants.md, or a measurement whose command is given.\n\n";
   if (reversed.empty()) {
     md << "None.\n";
   } else {
-    md << "| claim | quantity | paper's value | port | reference variant | direction | evidence for which is right |\n"
-          "|---|---|---|---|---|---|---|\n";
+    md << "| claim | quantity | paper's value | port | reference variant | direction | which is right | evidence |\n"
+          "|---|---|---|---|---|---|---|---|\n";
     for (const auto* c : reversed) {
       const auto it = evidence.find(c->id);
       md << "| " << c->id << " | " << esc(c->quantity) << " | " << esc(c->paper_value) << " | " << esc(c->engines[0].text)
          << " | " << esc(c->engines[2].text) << " | "
          << (c->verdict == Verdict::reproduced ? "reproduced by the port, not by the reference"
                                                : "not reproduced by the port, reproduced by the reference")
+         << " | " << (right.count(c->id) && !right.at(c->id).empty() ? esc(right.at(c->id)) : std::string("not recorded"))
          << " | " << (it == evidence.end() || it->second.empty() ? std::string("not recorded") : esc(it->second))
          << " |\n";
     }
@@ -1022,7 +1099,12 @@ std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
         "effect. Both on 20 x 20 cosine lattices, flat wake. AVL has no vortex lift, so the flap derivatives are of "
         "the potential part (divided by cos alpha: AVL's CL is the near-field force ~ Kp sin a cos a). The "
         "tolerance is built from the sources named in each row (AVL's printing, AVL's own discretisation error, "
-        "ours from the lattice study, AVL's flap linearisation); nothing is fitted. A miss is reported as a miss.\n\n"
+        "ours from the lattice study, AVL's flap linearisation, and for the flap rows the wake model: AVL's model P "
+        "(free-air rows) sheds its legs along the body axis, a flat wake in the chord plane, while the reference's "
+        "flat wake runs along the free stream (QUIRKS.md Q4, `flat_wake_along_freestream`); the term is our own "
+        "value recomputed with AVL's wake minus our value, on 20 x 20, a computed model-form term, not a widened "
+        "allowance; AVL's model T (h/b 0.1 rows) and ours both shed along the free stream, term 0); nothing is "
+        "fitted. A miss is reported as a miss.\n\n"
         "| quantity | condition | AVL (per deg) | AVL origin | reference (per deg) | difference | tol | tol built from | "
         "verdict |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& d : datasets)

@@ -18,6 +18,65 @@ double avl_lift(const Loads& l, double alpha_deg) {
   if (l.CT_potential == 0.0 && l.CN_potential == 0.0) return l.CL_potential / (std::cos(a) * std::cos(a));
   return l.CN_potential * std::cos(a) + l.CT_potential * std::sin(a);
 }
+
+std::vector<LatticeSize> row_lattice_triple(int nc, int ns) {
+  const bool finer = nc * ns < kRowTripleFinerBelow;
+  const std::vector<double> f = finer ? std::vector<double>{1.0, 2.0, 3.0} : std::vector<double>{0.5, 0.75, 1.0};
+  std::vector<LatticeSize> out;
+  for (double x : f) {
+    const LatticeSize l{std::max(1, static_cast<int>(std::lround(nc * x))),
+                        std::max(1, static_cast<int>(std::lround(ns * x)))};
+    if (out.empty() || l.panels() > out.back().panels()) out.push_back(l);
+  }
+  return out;
+}
+
+RowDiscretisation row_discretisation(const std::vector<LatticeSize>& lattices,
+                                     const std::vector<std::optional<double>>& values, int run_nc, int run_ns) {
+  RowDiscretisation d;
+  d.lattices = lattices;
+  const std::size_t n = lattices.size();
+  if (n < 2 || values.size() != n) return d;
+  d.run_is_finest = lattices.back().chordwise == run_nc && lattices.back().spanwise == run_ns;
+  std::vector<double> h;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!values[i] || !std::isfinite(*values[i])) return d;
+    d.values.push_back(*values[i]);
+    h.push_back(1.0 / std::sqrt(static_cast<double>(lattices[i].panels())));
+  }
+  d.q = estimate("row", d.values, h);
+  const std::size_t at = d.run_is_finest ? n - 1 : 0;
+  const double f = d.values[at];
+  char b[160];
+  if (d.q.status == ConvergenceStatus::round_off) {
+    d.error_abs = 0.0;
+    d.scheme = "converged to round-off";
+  } else if (d.q.limit && d.q.order && !d.q.order_assumed && *d.q.order >= kRowOrderMin &&
+             *d.q.order <= kRowOrderMax) {
+    if (d.run_is_finest && d.q.gci_abs) {
+      d.error_abs = *d.q.gci_abs;
+      std::snprintf(b, sizeof b, "GCI_fine, Fs 1.25, p %.2f", *d.q.order);
+    } else {
+      d.error_abs = kSafetyFactorThree * std::fabs(f - *d.q.limit);
+      std::snprintf(b, sizeof b, "1.25 |f - f_ext|, p %.2f", *d.q.order);
+    }
+    d.scheme = b;
+  } else {
+    // No Richardson limit, or an observed order outside [kRowOrderMin,
+    // kRowOrderMax]: Roache's two-lattice estimate of the run lattice and
+    // its neighbour in the triple, Fs 3, first order assumed.
+    const std::size_t nb = d.run_is_finest ? n - 2 : 1;
+    const double r = d.run_is_finest ? h[nb] / h[at] : h[at] / h[nb];
+    d.error_abs = kSafetyFactorTwo * std::fabs(d.values[nb] - f) / (std::pow(r, kAssumedOrder) - 1.0);
+    if (d.q.order && d.q.limit && !d.q.order_assumed)
+      std::snprintf(b, sizeof b, "observed p %.2f outside %.1f..%.1f", *d.q.order, kRowOrderMin, kRowOrderMax);
+    else
+      std::snprintf(b, sizeof b, "%s", to_string(d.q.status).c_str());
+    d.scheme = "two-lattice, Fs 3, p 1 assumed (" + std::string(b) + ")";
+  }
+  return d;
+}
+
 namespace {
 
 // Closes one engine's run over a data set: unavailable when no row could be
@@ -67,6 +126,21 @@ Lat parse_lattice(const std::string& text) {
   }
   if (text.find("cosine") != std::string::npos) l.sp = Spacing::cosine;
   return l;
+}
+
+std::string wake_text(const WakeConvergence& w) {
+  if (w.model == WakeModel::flat) return "flat";
+  return std::string(w.converged ? "conv. " : "NOT conv. ") + fmt("%.2g", w.residual_deg) + " deg, " +
+         std::to_string(w.iterations) + " solves";
+}
+
+// The row's values on its lattice triple: f(nc, ns) -> value or nullopt.
+template <class F>
+RowDiscretisation row_study(int nc, int ns, F&& f) {
+  const auto tri = row_lattice_triple(nc, ns);
+  std::vector<std::optional<double>> vals;
+  for (const auto& l : tri) vals.push_back(f(l.chordwise, l.spanwise));
+  return row_discretisation(tri, vals, nc, ns);
 }
 
 std::string column_with_quantity(const DataSet& ds, const std::string& q) {
@@ -228,13 +302,29 @@ void compare_experiment(const DataSet& ds, const std::vector<RowClass>& cls, Run
           const auto& res = runner.get(e, s);
           const auto pos = std::lower_bound(s.alpha_deg.begin(), s.alpha_deg.end(), *a) - s.alpha_deg.begin();
           ComparedPoint p;
+          {
+            // The row's own discretisation error: its CL on the triple.
+            const Engine te = e == Engine::port ? Engine::legacy : e;
+            const auto tri = row_lattice_triple(su.nc, su.ns);
+            std::vector<std::optional<double>> vals;
+            for (const auto& l : tri) {
+              Spec t = s;
+              t.chordwise = l.chordwise;
+              t.spanwise = l.spanwise;
+              const auto& tr = runner.get(te, t);
+              vals.push_back(tr[pos].ok ? std::optional<double>(tr[pos].loads.CL) : std::nullopt);
+            }
+            p.disc = row_discretisation(tri, vals, su.nc, su.ns);
+          }
+          p.wake = wake_text(res[pos].wake);
           p.group = group_of(r);
           p.label = "A=" + cell(ds.rows[r], car) + " alpha=" + fmt("%.2f", *a);
           p.x = *a;
           p.data = *cl;
           p.ok = res[pos].ok;
           p.model = res[pos].loads.CL;
-          p.tol = cl_abs + std::fabs(slope[r]) * a_abs + kExperimentAllowance * std::fabs(*cl);
+          p.data_unc = cl_abs + std::fabs(slope[r]) * a_abs;
+          p.tol = p.data_unc + kExperimentAllowance * std::fabs(*cl);
           p.separate = cls[r].status == RowStatus::separate;
           p.separate_rule = rule_text(ds, cls[r]);
           {
@@ -328,6 +418,16 @@ void compare_wide_peer(const DataSet& ds, const std::vector<RowClass>& cls, Runn
         }
         const auto& res = runner.get(e, s);
         ComparedPoint p;
+        p.disc = row_study(l.nc, l.ns, [&](int nc, int ns) -> std::optional<double> {
+          Spec t = s;
+          t.chordwise = nc;
+          t.spanwise = ns;
+          const auto& tr = runner.get(e == Engine::port ? Engine::legacy : e, t);
+          if (!tr[0].ok) return std::nullopt;
+          const Loads& L = tr[0].loads;
+          return col.q == "Kp" ? L.Kp : col.q == "Kv" ? L.Kv : col.q == "CL" ? L.CL : L.CM;
+        });
+        p.wake = wake_text(res[0].wake);
         p.group = col.q + (col.q == "CL" || col.q == "CM_apex" ? " alpha " + fmt("%g", col.alpha) : "") + " (" +
                   cell(ds.rows[r], "lattice") + ")";
         p.label = "A=" + cell(ds.rows[r], car) + " " + col.name;
@@ -336,7 +436,8 @@ void compare_wide_peer(const DataSet& ds, const std::vector<RowClass>& cls, Runn
         p.ok = res[0].ok;
         const Loads& L = res[0].loads;
         p.model = col.q == "Kp" ? L.Kp : col.q == "Kv" ? L.Kv : col.q == "CL" ? L.CL : L.CM;
-        p.tol = unc(ds, col.q, *d) + peer_allowance(col.q) * std::fabs(*d);
+        p.data_unc = unc(ds, col.q, *d);
+        p.tol = p.data_unc + peer_allowance(col.q) * std::fabs(*d);
         p.separate = cls[r].status == RowStatus::separate;
         p.separate_rule = rule_text(ds, cls[r]);
         run.points.push_back(p);
@@ -407,12 +508,14 @@ void compare_long_peer(const DataSet& ds, const std::vector<RowClass>& cls, Runn
         p.group = "CL_alpha per rad (" + cell(row, "lattice") + ")";
         p.data = *v;
         p.model = oge[0].loads.Kp;
-        p.tol = unc(ds, "value", *v) + kPeerAllowanceKp * std::fabs(*v);
+        p.data_unc = unc(ds, "value", *v);
+        p.tol = p.data_unc + kPeerAllowanceKp * std::fabs(*v);
       } else if ((q == "CL" || q == "CM_apex") && ground == "OGE") {
         p.group = q + " free air, model " + model;
         p.data = *v;
         p.model = q == "CL" ? avl_lift(oge[0].loads, *a) : oge[0].loads.CM_potential;
-        p.tol = unc(ds, "value", *v) + kPeerAllowanceOther * std::fabs(*v);
+        p.data_unc = unc(ds, "value", *v);
+        p.tol = p.data_unc + kPeerAllowanceOther * std::fabs(*v);
       } else if (q == "CL" && ground == "GE") {
         const auto ratio = number(row, "ratio_to_oge");
         const auto h = number(row, "h_over_b");
@@ -425,7 +528,8 @@ void compare_long_peer(const DataSet& ds, const std::vector<RowClass>& cls, Runn
         p.data = *ratio;
         p.ok = p.ok && ge[0].ok;
         p.model = avl_lift(ge[0].loads, *a) / avl_lift(oge[0].loads, *a);
-        p.tol = unc(ds, "ratio_to_oge", *ratio) + kPeerAllowanceOther * std::fabs(*ratio - 1.0);
+        p.data_unc = unc(ds, "ratio_to_oge", *ratio);
+        p.tol = p.data_unc + kPeerAllowanceOther * std::fabs(*ratio - 1.0);
         p.label = "h/b=" + hb + " ";
       } else if (q == "dCL_flap" || q == "dCM_apex_flap") {
         const auto fd = number(row, "flap_deg");
@@ -440,10 +544,41 @@ void compare_long_peer(const DataSet& ds, const std::vector<RowClass>& cls, Runn
         p.ok = fr[0].ok && fr[1].ok;
         p.model = q == "dCL_flap" ? avl_lift(fr[1].loads, *a) - avl_lift(fr[0].loads, *a)
                                   : fr[1].loads.CM_potential - fr[0].loads.CM_potential;
-        p.tol = unc(ds, "value", *v) + kPeerAllowanceOther * std::fabs(*v);
+        p.data_unc = unc(ds, "value", *v);
+        p.tol = p.data_unc + kPeerAllowanceOther * std::fabs(*v);
       } else {
         continue;
       }
+      // The row's own discretisation error: the same quantity, computed the
+      // same way, on the row's lattice triple.
+      auto model_on = [&](Engine en, int nc, int ns) -> std::optional<double> {
+        Spec t = s;
+        t.chordwise = nc;
+        t.spanwise = ns;
+        if (q == "dCL_flap" || q == "dCM_apex_flap") {
+          Spec f = t;
+          f.te_flap = true;
+          f.flap_hinge_local_chord = true;
+          f.flap_deg = {0.0, *number(row, "flap_deg")};
+          const auto& fr = runner.get(en, f);
+          if (!fr[0].ok || !fr[1].ok) return std::nullopt;
+          return q == "dCL_flap" ? avl_lift(fr[1].loads, *a) - avl_lift(fr[0].loads, *a)
+                                 : fr[1].loads.CM_potential - fr[0].loads.CM_potential;
+        }
+        const auto& o = runner.get(en, t);
+        if (!o[0].ok) return std::nullopt;
+        if (q == "CL_alpha_per_rad") return o[0].loads.Kp;
+        if (ground == "OGE") return q == "CL" ? avl_lift(o[0].loads, *a) : o[0].loads.CM_potential;
+        Spec g = t;
+        g.heights = {*number(row, "h_over_b")};
+        const auto& gr = runner.get(en, g);
+        if (!gr[0].ok) return std::nullopt;
+        return avl_lift(gr[0].loads, *a) / avl_lift(o[0].loads, *a);
+      };
+      p.disc = row_study(l.nc, l.ns, [&](int nc, int ns) {
+        return model_on(e == Engine::port ? Engine::legacy : e, nc, ns);
+      });
+      p.wake = "flat";
       p.label += q + " " + model + " " + ground + " alpha=" + fmt("%g", *a);
       run.points.push_back(p);
     }
@@ -505,6 +640,7 @@ void compare_closed_form(const DataSet& ds, const std::vector<RowClass>& cls, Ru
           g.model = geometry_summary(gs.to_case(e == Engine::port ? Engine::legacy : e)).aspect_ratio;
           const double sl = std::sin(vs[k] * kDeg);
           g.tol = 4.0 / (sl * sl) * 0.0005 * kDeg;
+          g.data_unc = g.tol;
           g.ok = true;
           run.points.push_back(g);
         }
@@ -527,6 +663,15 @@ void compare_closed_form(const DataSet& ds, const std::vector<RowClass>& cls, Ru
         break;
       }
       const auto& res = runner.get(e, s);
+      p.disc = row_study(s.chordwise, s.spanwise, [&](int nc, int ns) -> std::optional<double> {
+        Spec t = s;
+        t.chordwise = nc;
+        t.spanwise = ns;
+        const auto& tr = runner.get(e == Engine::port ? Engine::legacy : e, t);
+        if (!tr[0].ok) return std::nullopt;
+        return kp ? tr[0].loads.Kp : tr[0].loads.Kv;
+      });
+      p.wake = "flat";
       p.group = kp ? "Kp vs pi A/2 (bound)" : "Kv (delta)";
       p.label = q + " A=" + fmt("%g", *A);
       p.x = *A;
@@ -534,9 +679,9 @@ void compare_closed_form(const DataSet& ds, const std::vector<RowClass>& cls, Ru
       p.ok = res[0].ok;
       p.model = kp ? res[0].loads.Kp : res[0].loads.Kv;
       const std::string origin = cell(row, "value_origin");
-      p.tol = (origin == "QUOTED" ? ds.uncertainty.count("QUOTED_Kv_A4_abs") ? ds.uncertainty.at("QUOTED_Kv_A4_abs") : 0.05
-                                  : unc(ds, "value", *v)) +
-              0.05 * std::fabs(*v);
+      p.data_unc = origin == "QUOTED" ? ds.uncertainty.count("QUOTED_Kv_A4_abs") ? ds.uncertainty.at("QUOTED_Kv_A4_abs") : 0.05
+                                      : unc(ds, "value", *v);
+      p.tol = p.data_unc + 0.05 * std::fabs(*v);
       run.points.push_back(p);
     }
     if (run.available && run.points.empty()) {

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "vlmfig/converge.hpp"
 #include "vlmfig/report/dataset.hpp"
 #include "vlmfig/report/sim.hpp"
 
@@ -49,11 +50,51 @@ inline constexpr const char* kPeerAllowanceReason =
     "5 % on Kv, CL, CM and ratios (suction-analogy implementations differ in where the induced angle is "
     "taken, QUIRKS.md Q5/Q6; CM arms differ, Q7). Added to the data set's stated uncertainty.";
 
+// Discretisation error of one compared row (issue 13): the row's own
+// quantity (its alpha, h/b, flap, computed exactly as for the comparison) on
+// a triple of geometrically similar lattices (row_lattice_triple), the
+// estimate of converge.hpp (Celik's observed order, Richardson limit) and
+// the error of the value on the run's lattice:
+//   run lattice the finest of the triple: Roache's GCI_fine, Fs 1.25;
+//   run lattice the coarsest: Fs 1.25 x |f_run - f_ext|;
+// without a limit (oscillating or diverging triple) or with an observed
+// order outside [kRowOrderMin, kRowOrderMax]: Roache's two-lattice
+// estimate of the run lattice and its neighbour, Fs 3, first order assumed.
+struct RowDiscretisation {
+  std::vector<LatticeSize> lattices;  // coarse to fine
+  std::vector<double> values;         // of the row's quantity, per lattice
+  bool run_is_finest = false;
+  QuantityConvergence q;
+  std::optional<double> error_abs;  // on the run's lattice
+  std::string scheme;               // how error_abs was obtained
+};
+
+// The triple of a row whose run lattice is nc x ns: below kRowTripleFinerBelow
+// panels (n, 2n, 3n): the run lattice is the coarsest (the 5 x 4 lattice has
+// no coarser similar lattice); otherwise (n/2, 3n/4, n) rounded to the
+// nearest integers: the run lattice is the finest (Roache's GCI_fine of the
+// run lattice itself, and the report's generation time stays ~ the run's).
+inline constexpr int kRowTripleFinerBelow = 64;
+// Observed orders accepted for the Fs 1.25 estimate (the criterion of Eca &
+// Hoekstra, J. Comput. Phys. 262, 2014, for methods of formal order 1 to 2):
+// a vortex lattice on a wing with a singular leading edge is about first
+// order (kAssumedOrderReason); an observed p below 0.5 makes r^p - 1 small
+// and the estimate unbounded, one above 2 is faster than the method can
+// be. Out of the range: the two-lattice estimate with Fs 3, p 1.
+inline constexpr double kRowOrderMin = 0.5;
+inline constexpr double kRowOrderMax = 2.0;
+std::vector<LatticeSize> row_lattice_triple(int nc, int ns);
+// The estimate for the values (coarse to fine) on the triple; error_abs
+// empty when a value is missing.
+RowDiscretisation row_discretisation(const std::vector<LatticeSize>& lattices,
+                                     const std::vector<std::optional<double>>& values, int run_nc, int run_ns);
+
 struct ComparedPoint {
   std::string group;  // statistics group (series id or quantity)
   std::string label;  // row description
   double x = 0.0;     // alpha or aspect ratio (the independent variable)
   double data = 0.0, model = 0.0, tol = 0.0;
+  double data_unc = 0.0;  // the data set's stated uncertainty at this row (part of tol)
   bool separate = false;
   std::string separate_rule;  // reason index text when separate
   bool ok = false;            // model computed
@@ -65,6 +106,12 @@ struct ComparedPoint {
   // (Fs 3, first order assumed: converge.hpp), from the same set-up on the
   // lattice refined 2 x in each direction; the RMS verdict's margin.
   std::optional<double> gci;
+  // Every modern-engine row: its own discretisation error (see
+  // RowDiscretisation); the port's rows carry the legacy variant's (equal to
+  // 1e-9). Empty for rows without a lattice (geometry identities).
+  std::optional<RowDiscretisation> disc;
+  // Wake state of the row's run: "flat" or residual and solves.
+  std::string wake;
   // Compared (not separate), computed and |model - data| > tol.
   bool miss() const { return ok && !separate && std::fabs(model - data) > tol; }
   std::string reason;  // why, for a miss (never empty for a miss)

@@ -240,7 +240,7 @@ std::vector<DerivativeCheck> avl_derivative_checks(const DataSet& avl) {
   const std::vector<int> lats = {10, 14, 20, 28};
   const std::size_t at20 = 2;
   auto study = [&](DerivativeCheck& d, const std::function<double(int)>& f, double extra_rel, const std::string& extra_text,
-                   double print_abs) {
+                   double print_abs, double model_form_abs = 0.0, const std::string& model_form_text = "") {
     try {
       std::vector<double> v, h;
       for (int n : lats) {
@@ -251,11 +251,12 @@ std::vector<DerivativeCheck> avl_derivative_checks(const DataSet& avl) {
       d.model = v[at20];
       const auto err = error_at(q, at20);
       const double ours = err ? *err * std::fabs(d.model) : std::fabs(v[3] - v[2]) * kSafetyFactorTwo;
-      d.tol = print_abs + avl_rel * std::fabs(d.avl) + ours + extra_rel * std::fabs(d.avl);
+      d.tol = print_abs + avl_rel * std::fabs(d.avl) + ours + extra_rel * std::fabs(d.avl) + model_form_abs;
       d.tol_text = "AVL printing " + fmt("%.2g", print_abs) + " + AVL 20x20 discretisation " +
                    fmt("%.2g", 100 * avl_rel) + " % (" + fmt("%.2g", avl_rel * std::fabs(d.avl)) + ") + ours on 20x20 " +
                    fmt("%.2g", ours) + " (" + to_string(q.status) + ", lattices 10..28 cosine)" +
-                   (extra_text.empty() ? std::string() : " + " + extra_text);
+                   (extra_text.empty() ? std::string() : " + " + extra_text) +
+                   (model_form_text.empty() ? std::string() : " + " + model_form_text);
       d.computed = true;
       d.pass = std::fabs(d.model - d.avl) <= d.tol;
     } catch (const std::exception& e) {
@@ -330,15 +331,41 @@ std::vector<DerivativeCheck> avl_derivative_checks(const DataSet& avl) {
     d.condition = "alpha " + fmt("%g", f.alpha) + ", " + (f.h ? "h/b " + f.hb + " (AVL model T)" : "free air (AVL model P)");
     d.avl = *v / 8.5;
     d.avl_origin = f.q + " for +8.5 deg / 8.5 (" + fmt("%.4f", *v) + ")";
+    // Model-form term of the wake (issue 13): AVL's model P (free-air rows)
+    // sheds its legs along the body x axis, i.e. a flat wake in the chord
+    // plane; model T (ground rows) along the free stream, as the reference's
+    // flat wake (`flat_wake_along_freestream`). The term is our own value
+    // with AVL's wake direction minus our value, computed on 20 x 20: for
+    // the P rows the reference run with flat_wake_along_freestream = false;
+    // for the T rows the two directions are the same (term 0; AVL T's legs
+    // leave each bound vortex, ours the trailing edge: no switch of this
+    // solver, not computed here).
+    auto value = [&](int n, bool avl_wake) {
+      Case c = avl_delta(n, f.alpha, f.h, true, {-0.5, 0.5});
+      if (avl_wake && f.model == "P") c.model.flat_wake_along_freestream = false;
+      const Result r = analyze(c);
+      const Loads& lo = r.points.at(0).loads;
+      const Loads& hi = r.points.at(1).loads;
+      return cl ? avl_lift(hi, f.alpha) - avl_lift(lo, f.alpha) : hi.CM_potential - lo.CM_potential;
+    };
+    double wake_term = 0.0;
+    std::string wake_text;
+    if (f.model == "P") {
+      try {
+        const double avl_wake = value(20, true);
+        wake_term = std::fabs(avl_wake - value(20, false));
+        d.model_avl_wake = avl_wake;
+        wake_text = "wake model " + fmt("%.2g", wake_term) + " (ours with AVL P's chord-plane wake " +
+                    fmt("%.5f", avl_wake) + ")";
+      } catch (const std::exception& e) {
+        wake_text = std::string("wake model not computed: ") + e.what();
+      }
+    } else {
+      wake_text = "wake model 0 (AVL T's wake and ours both along the free stream)";
+    }
     study(
-        d,
-        [&](int n) {
-          const Result r = analyze(avl_delta(n, f.alpha, f.h, true, {-0.5, 0.5}));
-          const Loads& lo = r.points.at(0).loads;
-          const Loads& hi = r.points.at(1).loads;
-          return cl ? avl_lift(hi, f.alpha) - avl_lift(lo, f.alpha) : hi.CM_potential - lo.CM_potential;
-        },
-        lin, "AVL's linearisation " + fmt("%.2g", 100 * lin) + " %", print / 8.5);
+        d, [&](int n) { return value(n, false); }, lin, "AVL's linearisation " + fmt("%.2g", 100 * lin) + " %",
+        print / 8.5, wake_term, wake_text);
   }
   return out;
 }

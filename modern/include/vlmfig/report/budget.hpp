@@ -52,6 +52,10 @@ struct DerivativeCheck {
   double avl = 0.0;        // per deg
   std::string avl_origin;  // which rows, how derived
   double model = 0.0;      // per deg, reference variant
+  // Flap rows against AVL model P: our value with AVL's wake (flat, in the
+  // chord plane) on 20 x 20; |model_avl_wake - model| is the wake-model
+  // term of tol.
+  std::optional<double> model_avl_wake;
   double tol = 0.0;        // per deg
   std::string tol_text;    // its parts
   bool computed = false;

@@ -13,4 +13,7 @@ target_compile_definitions(golden_test PRIVATE
   VLMFIG_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   VLMFIG_CLI="$<TARGET_FILE:vlmfig_cli>")
 add_dependencies(golden_test vlmfig_cli)
-gtest_discover_tests(golden_test PROPERTIES LABELS "golden;validation" DISCOVERY_TIMEOUT 60)
+# The golden tests are also validation tests; a list in gtest_discover_tests
+# PROPERTIES keeps only its first item, so the second label is the directory's.
+set_property(DIRECTORY PROPERTY LABELS validation)
+gtest_discover_tests(golden_test PROPERTIES LABELS golden DISCOVERY_TIMEOUT 60)

@@ -94,6 +94,14 @@ void finish_run(EngineRun& run, const std::string& why, DataSetComparison& out) 
 constexpr double kDeg = std::numbers::pi / 180.0;
 const std::vector<Engine> kEngines = {Engine::port, Engine::legacy, Engine::reference};
 
+// A run's set-up without its wake-node label: the variants run the same
+// lattice with their own default node spacing, and a miss is compared with
+// the other variant on the same lattice.
+std::string lattice_setup(const std::string& setup) {
+  static const std::regex wake_label(R"(\d+ wake nodes x [0-9.]+ c0)");
+  return std::regex_replace(setup, wake_label, "wake");
+}
+
 // The wake a run's rows use: each engine's own default node spacing (the
 // listing's 0.2 c0 for the port and legacy, 0.1 c0 for the reference).
 std::string wake_setup(Engine e) {
@@ -750,7 +758,7 @@ std::string miss_reason(const DataSetComparison& c, const EngineRun& run, const 
   }
   // The other variant on the same set-up.
   for (const auto& o : c.runs) {
-    if (&o == &run || o.setup != run.setup || !o.available || o.engine == run.engine || o.engine == Engine::port ||
+    if (&o == &run || lattice_setup(o.setup) != lattice_setup(run.setup) || !o.available || o.engine == run.engine || o.engine == Engine::port ||
         run.engine == Engine::port)
       continue;
     if (const ComparedPoint* q = same_point(o, p)) {

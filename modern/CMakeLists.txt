@@ -60,6 +60,32 @@ target_include_directories(vlmfig PUBLIC
 target_include_directories(vlmfig SYSTEM PRIVATE ${VLMFIG_LBFGSPP_INCLUDE_DIR})  # flapping.cpp
 target_link_libraries(vlmfig PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 vlmfig_layer(vlmfig TOML)  # the case reader, [flapping]
+# The reference variant's LU from a LAPACK provider (solver.hpp): OpenBLAS
+# when installed (scripts/setup.sh installs it; its LAPACK is in
+# libopenblas), else the system's LAPACK, else Eigen's LU alone. The legacy
+# variant always runs Eigen's LU. docs/performance.md has the measurements.
+option(VLMFIG_LAPACK_LU "Reference-variant LU through LAPACK (OpenBLAS preferred)" ON)
+if(VLMFIG_LAPACK_LU)
+  find_library(VLMFIG_OPENBLAS_LIBRARY NAMES openblas)
+  if(VLMFIG_OPENBLAS_LIBRARY)
+    target_link_libraries(vlmfig PRIVATE ${VLMFIG_OPENBLAS_LIBRARY})
+    get_filename_component(_lapack_name ${VLMFIG_OPENBLAS_LIBRARY} NAME)
+  else()
+    find_package(LAPACK QUIET)
+    if(LAPACK_FOUND)
+      target_link_libraries(vlmfig PRIVATE ${LAPACK_LIBRARIES})
+      list(GET LAPACK_LIBRARIES 0 _lapack_first)
+      get_filename_component(_lapack_name ${_lapack_first} NAME)
+      message(STATUS "vlmfig: OpenBLAS not found (libopenblas-dev); the reference LU uses ${LAPACK_LIBRARIES}")
+    else()
+      message(WARNING "vlmfig: no LAPACK found; the reference variant falls back to Eigen's LU (slower, docs/performance.md)")
+    endif()
+  endif()
+  if(VLMFIG_OPENBLAS_LIBRARY OR LAPACK_FOUND)
+    target_compile_definitions(vlmfig PRIVATE VLMFIG_HAVE_LAPACK VLMFIG_LAPACK_NAME="${_lapack_name}")
+    message(STATUS "vlmfig: reference-variant LU through LAPACK (${_lapack_name})")
+  endif()
+endif()
 # Optional: influence rows and wake stations in parallel (results identical).
 option(VLMFIG_OPENMP "Parallel influence assembly with OpenMP when available" ON)
 if(VLMFIG_OPENMP)

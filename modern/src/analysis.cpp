@@ -358,7 +358,7 @@ class PointPipeline {
       unit.gamma = Eigen::VectorXd();
       us = local_solver_.refine(a_fast_, drhs, unit.gamma, steps);
       if (!us.ok) {
-        us = local_solver_.factorize(a_fast_, true);
+        us = local_solver_.factorize(a_fast_, true, reference_lu_backend());
         if (us.ok) us = local_solver_.solve(drhs, unit.gamma);
       }
     } else {
@@ -395,7 +395,9 @@ class PointPipeline {
     DenseSolver& target = reusable_ ? cache_->add(op_.flap_deflections_deg).solver : local_solver_;
     {
       PhaseTimer t(times_.factorisation_s);
-      const SolveStatus fs = target.factorize(a, fast_);  // the reference equilibrates (solver.hpp)
+      // The reference equilibrates and uses the LAPACK back-end when built
+      // (solver.hpp); the legacy variant keeps Eigen's LU, unscaled.
+      const SolveStatus fs = target.factorize(a, fast_, fast_ ? reference_lu_backend() : LuBackend::eigen);
       if (!fs.ok) throw AnalysisError("solve at NCOUNT " + std::to_string(ncount) + ": " + fs.message);
       s_.rcond = fs.rcond;
     }

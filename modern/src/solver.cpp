@@ -1,13 +1,60 @@
 // solver.cpp
 #include "vlmfig/solver.hpp"
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
+#ifdef VLMFIG_HAVE_LAPACK
+// LAPACK's Fortran interface (gfortran conventions: arguments by reference,
+// a hidden length after the arguments for each CHARACTER argument).
+extern "C" {
+void dgetrf_(const int* m, const int* n, double* a, const int* lda, int* ipiv, int* info);
+void dgetrs_(const char* trans, const int* n, const int* nrhs, const double* a, const int* lda, const int* ipiv,
+             double* b, const int* ldb, int* info, std::size_t trans_len);
+void dgecon_(const char* norm, const int* n, const double* a, const int* lda, const double* anorm, double* rcond,
+             double* work, int* iwork, int* info, std::size_t norm_len);
+// OpenBLAS only; weak, so that another provider links too (null then).
+char* openblas_get_config() __attribute__((weak));
+char* openblas_get_corename() __attribute__((weak));
+}
+#endif
+
 namespace vlmfig {
 
-SolveStatus DenseSolver::factorize(const Eigen::MatrixXd& a, bool equilibrate) {
+namespace {
+std::atomic<bool> g_lapack_lu{true};
+}  // namespace
+
+bool lapack_lu_available() noexcept {
+#ifdef VLMFIG_HAVE_LAPACK
+  return true;
+#else
+  return false;
+#endif
+}
+
+LuBackend reference_lu_backend() noexcept {
+  return lapack_lu_available() && g_lapack_lu.load() ? LuBackend::lapack : LuBackend::eigen;
+}
+
+void set_lapack_lu(bool on) noexcept { g_lapack_lu.store(on); }
+
+std::string lapack_provider() {
+#ifdef VLMFIG_HAVE_LAPACK
+  if (openblas_get_config != nullptr) {
+    std::string s = openblas_get_config();
+    if (openblas_get_corename != nullptr) s += std::string(", core ") + openblas_get_corename();
+    return s;
+  }
+  return VLMFIG_LAPACK_NAME;
+#else
+  return "none";
+#endif
+}
+
+SolveStatus DenseSolver::factorize(const Eigen::MatrixXd& a, bool equilibrate, LuBackend backend) {
   ok_ = false;
   SolveStatus st;
   if (a.rows() != a.cols() || a.rows() == 0) {
@@ -18,6 +65,16 @@ SolveStatus DenseSolver::factorize(const Eigen::MatrixXd& a, bool equilibrate) {
     st.message = "influence matrix has non-finite entries";
     return st;
   }
+  if (backend == LuBackend::lapack && !lapack_lu_available()) {
+    st.message = "LAPACK LU requested but the library was built without LAPACK (VLMFIG_LAPACK_LU)";
+    return st;
+  }
+  if (backend == LuBackend::lapack && a.rows() > std::numeric_limits<int>::max() / a.rows()) {
+    st.message = "influence matrix too large for LAPACK's 32-bit indices";
+    return st;
+  }
+  backend_ = backend;
+  n_ = a.rows();
   row_scale_.resize(0);
   if (equilibrate) {
     row_scale_ = a.cwiseAbs().rowwise().maxCoeff();
@@ -28,18 +85,56 @@ SolveStatus DenseSolver::factorize(const Eigen::MatrixXd& a, bool equilibrate) {
       }
       row_scale_(i) = 1.0 / row_scale_(i);
     }
-    lu_.compute(row_scale_.asDiagonal() * a);
-  } else {
-    lu_.compute(a);
   }
-  const auto& m = lu_.matrixLU();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    if (m(i, i) == 0.0) {
-      st.message = "influence matrix is singular (zero pivot at row " + std::to_string(i) + ")";
+  if (backend == LuBackend::eigen) {
+    lapack_lu_.resize(0, 0);
+    ipiv_.clear();
+    if (equilibrate) {
+      lu_.compute(row_scale_.asDiagonal() * a);
+    } else {
+      lu_.compute(a);
+    }
+    const auto& m = lu_.matrixLU();
+    for (Eigen::Index i = 0; i < m.rows(); ++i) {
+      if (m(i, i) == 0.0) {
+        st.message = "influence matrix is singular (zero pivot at row " + std::to_string(i) + ")";
+        return st;
+      }
+    }
+    st.rcond = rcond_ = lu_.rcond();
+  } else {
+#ifdef VLMFIG_HAVE_LAPACK
+    lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>();  // release the other back-end's factors
+    if (equilibrate) {
+      lapack_lu_.noalias() = row_scale_.asDiagonal() * a;
+    } else {
+      lapack_lu_ = a;
+    }
+    const int n = static_cast<int>(n_);
+    // 1-norm of the matrix factorised, for dgecon.
+    const double anorm = lapack_lu_.cwiseAbs().colwise().sum().maxCoeff();
+    ipiv_.assign(static_cast<std::size_t>(n), 0);
+    int info = 0;
+    dgetrf_(&n, &n, lapack_lu_.data(), &n, ipiv_.data(), &info);
+    if (info > 0) {
+      st.message = "influence matrix is singular (zero pivot at row " + std::to_string(info - 1) + ")";
       return st;
     }
+    if (info < 0) {
+      st.message = "LAPACK dgetrf rejected argument " + std::to_string(-info);
+      return st;
+    }
+    std::vector<double> work(4 * static_cast<std::size_t>(n));
+    std::vector<int> iwork(static_cast<std::size_t>(n));
+    double rc = 0.0;
+    dgecon_("1", &n, lapack_lu_.data(), &n, &anorm, &rc, work.data(), iwork.data(), &info, 1);
+    if (info != 0) {
+      st.message = "LAPACK dgecon failed (info " + std::to_string(info) + ")";
+      return st;
+    }
+    st.rcond = rcond_ = rc;
+#endif
   }
-  st.rcond = rcond_ = lu_.rcond();
   if (!(st.rcond >= kMinRcond)) {
     std::ostringstream os;
     os << "influence matrix is ill-conditioned (rcond = " << st.rcond << " < " << kMinRcond << ")";
@@ -51,17 +146,30 @@ SolveStatus DenseSolver::factorize(const Eigen::MatrixXd& a, bool equilibrate) {
   return st;
 }
 
+Eigen::VectorXd DenseSolver::lu_solve(const Eigen::VectorXd& b) const {
+  if (backend_ == LuBackend::eigen)
+    return row_scale_.size() ? Eigen::VectorXd(lu_.solve(row_scale_.cwiseProduct(b))) : Eigen::VectorXd(lu_.solve(b));
+  Eigen::VectorXd x = row_scale_.size() ? Eigen::VectorXd(row_scale_.cwiseProduct(b)) : b;
+#ifdef VLMFIG_HAVE_LAPACK
+  const int n = static_cast<int>(n_), one = 1;
+  int info = 0;
+  dgetrs_("N", &n, &one, lapack_lu_.data(), &n, ipiv_.data(), x.data(), &n, &info, 1);
+  if (info != 0) x.setConstant(std::numeric_limits<double>::quiet_NaN());  // callers reject non-finite x
+#endif
+  return x;
+}
+
 SolveStatus DenseSolver::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) const {
   SolveStatus st;
   if (!ok_) {
     st.message = "solve called without a valid factorisation";
     return st;
   }
-  if (rhs.size() != lu_.rows() || !rhs.allFinite()) {
+  if (rhs.size() != n_ || !rhs.allFinite()) {
     st.message = "right-hand side has the wrong size or non-finite entries";
     return st;
   }
-  x = row_scale_.size() ? Eigen::VectorXd(lu_.solve(row_scale_.cwiseProduct(rhs))) : Eigen::VectorXd(lu_.solve(rhs));
+  x = lu_solve(rhs);
   if (!x.allFinite()) {
     st.message = "solution is not finite";
     return st;
@@ -75,13 +183,10 @@ SolveStatus DenseSolver::refine(const Eigen::MatrixXd& a, const Eigen::VectorXd&
                                 int& steps, int max_steps) const {
   SolveStatus st;
   steps = 0;
-  if (!ok_ || a.rows() != lu_.rows() || a.cols() != lu_.cols() || rhs.size() != a.rows()) {
+  if (!ok_ || a.rows() != n_ || a.cols() != n_ || rhs.size() != a.rows()) {
     st.message = "refine called without a matching factorisation";
     return st;
   }
-  auto lu_solve = [&](const Eigen::VectorXd& b) -> Eigen::VectorXd {
-    return row_scale_.size() ? Eigen::VectorXd(lu_.solve(row_scale_.cwiseProduct(b))) : Eigen::VectorXd(lu_.solve(b));
-  };
   if (x.size() != rhs.size() || !x.allFinite()) x = lu_solve(rhs);
   const double anorm = a.cwiseAbs().rowwise().sum().maxCoeff();
   const double bnorm = rhs.lpNorm<Eigen::Infinity>();

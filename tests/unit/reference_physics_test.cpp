@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -143,7 +144,12 @@ TEST(ReferenceGround, FarFromTheGroundIsFreeAir) {
 
 TEST(ReferenceGround, NormalVelocityVanishesOnTheGroundPlane) {
   // Every wing and wake segment with its exact image: the ground is a stream
-  // surface. Induced velocities are O(1); round-off 1e-13 absolute.
+  // surface. v.n is a cancellation between each segment and its image, so
+  // its round-off scales with the largest single term: a line of strength
+  // at most sum |Gamma| at the smallest height h_min of any wake node,
+  // sum |Gamma| / (2 pi h_min). Round-off 1e-13 (~500 eps) times that scale
+  // (at least 1: induced velocities are O(1)). A wrong image gives v.n of
+  // the order of the velocity itself (0.1..1).
   constexpr double kRoundOff = 1e-13;
   for (double alpha_deg : {0.0, 10.0, 24.0}) {
     const Case c = io::parse_case(delta(1.456, 5, 4, "model = \"relaxed\"",
@@ -160,13 +166,20 @@ TEST(ReferenceGround, NormalVelocityVanishesOnTheGroundPlane) {
       for (double y = -1.0; y <= 1.0; y += 0.125) pts.push_back(base + u * t + Vec3{0.0, y, 0.0});
     const std::vector<int> none(pts.size(), -1);
     const auto v = induced_velocities(s.lattice, s.wake, img, s.gamma, closure, pts, none);
-    double worst = 0.0;
+    double worst = 0.0, vmax = 0.0;
     for (std::size_t q = 0; q < pts.size(); ++q) {
       EXPECT_NEAR(height_above_ground(pts[q], *img.ground), 0.0, kRoundOff);
       worst = std::max(worst, std::fabs(dot(v[q], img.ground->normal)));
+      vmax = std::max(vmax, std::sqrt(dot(v[q], v[q])));
     }
-    std::printf("alpha %.0f deg: max |v.n| on %zu ground points = %.2e\n", alpha_deg, pts.size(), worst);
-    EXPECT_LT(worst, kRoundOff);
+    double h_min = std::numeric_limits<double>::infinity();
+    for (const auto* side : {&s.wake.left, &s.wake.right})
+      for (const WakeLine& line : *side)
+        for (const Vec3& p : line.nodes) h_min = std::min(h_min, height_above_ground(p, *img.ground));
+    const double scale = std::max(1.0, s.gamma.cwiseAbs().sum() / (2.0 * kPi * h_min));
+    std::printf("alpha %.0f deg: max |v.n| on %zu ground points = %.2e (max |v| %.3g; term scale %.3g, h_min %.3g)\n",
+                alpha_deg, pts.size(), worst, vmax, scale, h_min);
+    EXPECT_LT(worst, kRoundOff * scale);
   }
 }
 

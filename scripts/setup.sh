@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(
   cmake ninja-build g++ gfortran pkg-config
-  liblapack-dev libeigen3-dev
+  liblapack-dev libopenblas-dev libeigen3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev liblbfgspp-dev
   clang libclang-rt-14-dev

@@ -58,9 +58,10 @@ add_legacy_exe(vlmfig-legacy-check ${LF}/TOO.FOR ${LF}/nml ON ${LF}/vlmnml.f)
 #    replacement must match exactly once, so a change to TOO.FOR that breaks
 #    the pattern fails the configure step instead of building a wrong variant.
 file(READ ${LF}/TOO.FOR VLMFIG_TOO_TEXT)
-# add_alt_reading(TAG OLD1 NEW1 [OLD2 NEW2 ...]): every OLD must occur in
-# TOO.FOR exactly once.
-function(add_alt_reading tag)
+# write_too_variant(TAG OUT OLD1 NEW1 [OLD2 NEW2 ...]): writes TOO.FOR with
+# every OLD replaced by its NEW to alt/TOO_TAG.FOR (path in OUT); every OLD
+# must occur in TOO.FOR exactly once.
+function(write_too_variant tag outvar)
   set(txt "${VLMFIG_TOO_TEXT}")
   set(pairs ${ARGN})
   list(LENGTH pairs npairs)
@@ -79,6 +80,12 @@ function(add_alt_reading tag)
   set(out ${CMAKE_CURRENT_BINARY_DIR}/alt/TOO_${tag}.FOR)
   file(WRITE ${out}.tmp "${txt}")
   configure_file(${out}.tmp ${out} COPYONLY)
+  set(${outvar} ${out} PARENT_SCOPE)
+endfunction()
+# add_alt_reading(TAG OLD1 NEW1 [OLD2 NEW2 ...]): write_too_variant, built
+# as the namelist executable vlmfig-legacy-alt-TAG.
+function(add_alt_reading tag)
+  write_too_variant(${tag} out ${ARGN})
   add_legacy_exe(vlmfig-legacy-alt-${tag} ${out} ${LF}/nml OFF ${LF}/vlmnml.f)
 endfunction()
 # A1: truncation-branch induced angle at node I (as the scan shows) not 1.
@@ -137,3 +144,40 @@ add_alt_reading(whatif-te-nchord
   "      IF (LOT .EQ. 4) THEN\n      IF (K .EQ. NCHORD) THEN\n      ZTEL"
   "      IF (LOT .EQ. 5) THEN\n      IF (K .EQ. 5) THEN\n      ZTER"
   "      IF (LOT .EQ. 5) THEN\n      IF (K .EQ. NCHORD) THEN\n      ZTER")
+
+# 6. The listed program as a static library callable from C/C++, for the
+#    in-process benchmark of the listed case (bench/vlmfig_bench.cpp,
+#    BM_ListedPort; RESTORATION.md section 8).  TOO.FOR with three passages
+#    replaced, none of them arithmetic: the main program becomes SUBROUTINE
+#    VLMPRG, its STOP a RETURN, and ZWAKEIN's DATA-initialised convergence
+#    flags move to a named COMMON so that vlmlib.f can give every call the
+#    zero flags the executable has at load time.  vlmlib.f's BIND(C) entry
+#    vlmfig_legacy_listed_run (vlmlib.h) restores that load-time state,
+#    connects units 6 and 9 to the files it is given, and calls VLMPRG.
+write_too_variant(listed-lib too_lib
+  "C\n      IMPLICIT DOUBLE PRECISION (A-H,O-Z)\n      INCLUDE 'BLOK.FOR'\nC 28 IN\n"
+  "C\n      SUBROUTINE VLMPRG\n      IMPLICIT DOUBLE PRECISION (A-H,O-Z)\n      INCLUDE 'BLOK.FOR'\nC 28 IN\n"
+  "      CALL VLMRES\n      STOP\n      END\n"
+  "      CALL VLMRES\n      RETURN\n      END\n"
+  "      DATA NODEL/200*0/,NODER/200*0/\n"
+  "      COMMON /VLMZWK/ NODEL,NODER\n")
+# vlmlib.f zeroes the blank COMMON from its first object to one past its
+# last; that first object must be BLOK.FOR's NSPAN.
+file(READ ${LF}/BLOK.FOR _blok)
+string(FIND "${_blok}" "COMMON" _c1)
+string(FIND "${_blok}" "      COMMON NSPAN," _c2)
+if(NOT _c2 EQUAL -1)
+  math(EXPR _c2 "${_c2} + 6")
+endif()
+if(NOT _c1 EQUAL _c2)
+  message(FATAL_ERROR "vlmlib.f assumes BLOK.FOR's first COMMON statement begins 'COMMON NSPAN,'")
+endif()
+add_library(vlmfig_legacy_listed_lib STATIC ${too_lib} ${LEGACY_COMMON_SRC} ${LF}/vlmlib.f)
+set_target_properties(vlmfig_legacy_listed_lib PROPERTIES LINKER_LANGUAGE Fortran
+  Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/mod_vlmfig_legacy_listed_lib
+  Fortran_PREPROCESS OFF
+  Fortran_COMPILER_LAUNCHER "${VLMFIG_FORTRAN_LAUNCHER}")
+target_include_directories(vlmfig_legacy_listed_lib PRIVATE ${LF}/listed ${LF})
+target_include_directories(vlmfig_legacy_listed_lib INTERFACE ${LF}/include)
+target_compile_options(vlmfig_legacy_listed_lib PRIVATE ${VLMFIG_FORTRAN_BASE} ${VLMFIG_FORTRAN_WARN})
+target_link_libraries(vlmfig_legacy_listed_lib PUBLIC ${LAPACK_LIBRARIES})

@@ -33,7 +33,7 @@ target_compile_definitions(legacy_port_test PRIVATE
   VLMFIG_LEQT1F_CHECK="$<TARGET_FILE:leqt1f_shim_check>")
 
 # Every -Wall warning of the port must be of a kind RESTORATION.md explains.
-foreach(src TOO.FOR vlmfix.f vlmnml.f leqt1f_lapack.f)
+foreach(src TOO.FOR vlmfix.f vlmnml.f leqt1f_lapack.f vlmlib.f)
   add_test(NAME LegacyFortranWarnings.${src}
     COMMAND ${CMAKE_COMMAND} -D FC=${CMAKE_Fortran_COMPILER}
       -D SRC=${CMAKE_CURRENT_SOURCE_DIR}/../../legacy_fortran/${src}
@@ -52,4 +52,17 @@ add_test(NAME LegacyFortranWarnings.LauncherHidesDocumentedAndFailsOnNewKind
     -D WORK=${CMAKE_CURRENT_BINARY_DIR}/launcher_check
     -P ${CMAKE_CURRENT_SOURCE_DIR}/fortran_launcher_check.cmake)
 set_tests_properties(LegacyFortranWarnings.LauncherHidesDocumentedAndFailsOnNewKind
+  PROPERTIES LABELS legacy)
+
+# The library build of the listed program (BM_ListedPort's port side) writes
+# what the executable writes, to the bit, on a first and a repeated call.
+add_executable(legacy_listed_lib_test legacy_listed_lib_test.cpp)
+target_link_libraries(legacy_listed_lib_test PRIVATE vlmfig_legacy_listed_lib GTest::gtest_main)
+target_compile_options(legacy_listed_lib_test PRIVATE -Wall -Wextra -Wpedantic
+  $<$<BOOL:${VLMFIG_WERROR}>:-Werror>)
+target_compile_definitions(legacy_listed_lib_test PRIVATE
+  VLMFIG_LEGACY_LISTED="$<TARGET_FILE:vlmfig-legacy-listed>")
+add_dependencies(legacy_listed_lib_test vlmfig-legacy-listed)
+gtest_discover_tests(legacy_listed_lib_test
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   PROPERTIES LABELS legacy)

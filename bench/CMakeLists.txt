@@ -11,7 +11,9 @@ target_compile_options(vlmfig_perf_case PRIVATE ${_bench_w})
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_executable(vlmfig_bench vlmfig_bench.cpp)
-  target_link_libraries(vlmfig_bench PRIVATE vlmfig::vlmfig benchmark::benchmark)
+  # vlmfig_legacy_listed_lib: the port's listed program in-process (BM_ListedPort).
+  target_link_libraries(vlmfig_bench PRIVATE vlmfig::vlmfig vlmfig_legacy_listed_lib benchmark::benchmark)
+  target_compile_definitions(vlmfig_bench PRIVATE VLMFIG_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
   target_compile_options(vlmfig_bench PRIVATE ${_bench_w})
   add_custom_target(performance-report
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run.sh ${CMAKE_BINARY_DIR}

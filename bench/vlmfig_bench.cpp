@@ -3,7 +3,13 @@
 // "FLOP/s" with kBatchFlopsPerSegment floating-point operations each.
 #include <benchmark/benchmark.h>
 
+#include <stdlib.h>  // mkdtemp
+
+#include <cstdio>
+#include <filesystem>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "vlmfig/analysis.hpp"
 #include "vlmfig/flapping.hpp"
@@ -11,6 +17,9 @@
 #include "vlmfig/influence.hpp"
 #include "vlmfig/kernels.hpp"
 #include "vlmfig/parallel.hpp"
+#include "vlmfig/io/toml_reader.hpp"
+#include "vlmfig/io/writers.hpp"
+#include "vlmlib.h"
 
 namespace {
 
@@ -137,5 +146,88 @@ void BM_FlappingTable(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_FlappingTable)->Unit(benchmark::kMillisecond);
+
+// ---- The listed 1990 case, modern vs the Fortran port, in one process
+// (issue 17; docs/performance.md "The listed case in one process"). The
+// floor's number is BM_ListedPort / BM_ListedModern/threads:1/write:1.
+// Each side's timed work is one run of the
+// case with its output formatted and written as its program writes it (the
+// files in a fresh directory under the system temp directory, removed when
+// the benchmark ends; not synced to disk):
+//   BM_ListedPort: vlmfig_legacy_listed_run, the vlmfig-legacy-listed program
+//     in-process (legacy_fortran/vlmlib.f; RESTORATION.md section 8): the
+//     reset of its load-time state, the computation, its unit 6 progress
+//     prints (to /dev/null, as bench/run.sh sent the executable's stdout), the
+//     unit 9 OUT report (fort.9) and the result file, each opened, written and
+//     closed. Its input is compiled in (listed/DATA.FOR).
+//   BM_ListedModern/threads:T/write:W: the legacy variant's analyze() of
+//     examples/listed_1990.toml (read and parsed once, outside the timed
+//     loop; the case the port's listing carries), and with write:1 its JSON
+//     result (io::write_json, the text `vlmfig run -o` writes) written to a
+//     file; write:0 is the computation alone. threads:1 is one core like the
+//     port; threads:0 all cores, the CLI's default.
+namespace {
+
+class BenchDir {
+ public:
+  BenchDir() {
+    std::string t = (std::filesystem::temp_directory_path() / "vlmfig_bench_XXXXXX").string();
+    if (::mkdtemp(t.data()) == nullptr) throw std::runtime_error("mkdtemp failed: " + t);
+    path_ = t;
+  }
+  ~BenchDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  BenchDir(const BenchDir&) = delete;
+  BenchDir& operator=(const BenchDir&) = delete;
+  std::string file(const char* name) const { return (path_ / name).string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+void BM_ListedPort(benchmark::State& state) {
+  const BenchDir dir;
+  const std::string out9 = dir.file("fort.9"), result = dir.file("result.txt");
+  for (auto _ : state)
+    if (vlmfig_legacy_listed_run("/dev/null", out9.c_str(), result.c_str()) != 0) {
+      state.SkipWithError("vlmfig_legacy_listed_run failed");
+      break;
+    }
+}
+BENCHMARK(BM_ListedPort)->Unit(benchmark::kMillisecond);
+
+void BM_ListedModern(benchmark::State& state) {
+  vlmfig::set_thread_count(static_cast<int>(state.range(0)));
+  const bool write = state.range(1) != 0;
+  const vlmfig::Case c = vlmfig::io::read_case_file(VLMFIG_EXAMPLES_DIR "/listed_1990.toml");
+  const BenchDir dir;
+  const std::string out = dir.file("listed.json");
+  for (auto _ : state) {
+    const vlmfig::Result r = vlmfig::analyze(c);
+    if (write) {
+      const std::string text = vlmfig::io::write_json(r);
+      std::FILE* f = std::fopen(out.c_str(), "w");
+      const bool ok = f != nullptr && std::fwrite(text.data(), 1, text.size(), f) == text.size();
+      if (f == nullptr || std::fclose(f) != 0 || !ok) {
+        state.SkipWithError("writing the result failed");
+        break;
+      }
+    } else {
+      benchmark::DoNotOptimize(r.points.front().loads.CL);
+    }
+  }
+  vlmfig::set_thread_count(0);
+}
+BENCHMARK(BM_ListedModern)
+    ->ArgNames({"threads", "write"})
+    ->Args({1, 1})
+    ->Args({0, 1})
+    ->Args({1, 0})
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+// ---- end of the listed case
 
 BENCHMARK_MAIN();

@@ -69,9 +69,9 @@ TEST(LegacyListedLibrary, FirstAndRepeatedCallsWriteWhatTheExecutableWritesBitFo
   }
 }
 
-// The library's own input check: a path it cannot hold is refused before
-// anything is opened or computed.
-TEST(LegacyListedLibrary, RefusesAnEmptyOrOverlongPathAndWritesNothing) {
+// The library's own input check: a path it cannot hold or the same file for
+// two outputs is refused before anything is computed.
+TEST(LegacyListedLibrary, RefusesPathsItCannotUse) {
   const auto dir = scratch_dir("listed_lib_bad");
   const std::string o6 = (dir / "stdout.txt").string(), o9 = (dir / "fort.9").string(),
                     res = (dir / "result.txt").string();
@@ -79,7 +79,13 @@ TEST(LegacyListedLibrary, RefusesAnEmptyOrOverlongPathAndWritesNothing) {
   EXPECT_EQ(vlmfig_legacy_listed_run("", o9.c_str(), res.c_str()), 2);
   EXPECT_EQ(vlmfig_legacy_listed_run(o6.c_str(), too_long.c_str(), res.c_str()), 2);
   EXPECT_EQ(vlmfig_legacy_listed_run(o6.c_str(), o9.c_str(), too_long.c_str()), 2);
+  EXPECT_EQ(vlmfig_legacy_listed_run(o6.c_str(), res.c_str(), res.c_str()), 2);
   EXPECT_TRUE(std::filesystem::is_empty(dir));
+  // One file under two names (gfortran would end the process when VLMRES
+  // opened it a second time): refused after units 6 and 9 are opened.
+  const std::string alias = (dir / "." / "fort.9").string();
+  EXPECT_EQ(vlmfig_legacy_listed_run(o6.c_str(), o9.c_str(), alias.c_str()), 2);
+  EXPECT_TRUE(slurp(o9).empty());
   // Still usable after a refusal.
   EXPECT_EQ(vlmfig_legacy_listed_run(o6.c_str(), o9.c_str(), res.c_str()), 0);
   EXPECT_FALSE(slurp(res).empty());

@@ -5,6 +5,7 @@
 
 #include <stdlib.h>  // mkdtemp
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <random>
@@ -17,6 +18,7 @@
 #include "vlmfig/influence.hpp"
 #include "vlmfig/kernels.hpp"
 #include "vlmfig/parallel.hpp"
+#include "vlmfig/solver.hpp"
 #include "vlmfig/io/toml_reader.hpp"
 #include "vlmfig/io/writers.hpp"
 #include "vlmlib.h"
@@ -61,6 +63,35 @@ void BM_LegacyKernel(benchmark::State& state) {
   state.counters["seg/s"] = benchmark::Counter(segs, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_LegacyKernel);
+
+// The reference LU (solver.hpp) on an n x n matrix of the structure the
+// influence matrix has (diagonally strong, dense, unsymmetric), back-end 0
+// Eigen's PartialPivLU, 1 LAPACK (dgetrf + dgecon; the provider's default
+// threads), equilibrated as the reference runs it. "FLOP/s" counts
+// 2/3 n^3 for the factorisation.
+void BM_LuFactor(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const auto backend = state.range(1) ? vlmfig::LuBackend::lapack : vlmfig::LuBackend::eigen;
+  if (backend == vlmfig::LuBackend::lapack && !vlmfig::lapack_lu_available()) {
+    state.SkipWithError("built without LAPACK");
+    return;
+  }
+  vlmfig::set_thread_count(0);
+  Eigen::MatrixXd a(n, n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) a(i, j) = (i == j ? 4.0 : 0.0) + std::sin(1.0 + 0.37 * i + 0.71 * j) / std::sqrt(double(n));
+  vlmfig::DenseSolver s;
+  for (auto _ : state) {
+    const auto st = s.factorize(a, true, backend);
+    if (!st.ok) state.SkipWithError(st.message.c_str());
+    benchmark::DoNotOptimize(st.rcond);
+  }
+  const double flop = 2.0 / 3.0 * double(n) * double(n) * double(n);
+  state.counters["FLOP/s"] = benchmark::Counter(flop * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.SetLabel(backend == vlmfig::LuBackend::lapack ? vlmfig::lapack_provider() : "Eigen PartialPivLU");
+}
+BENCHMARK(BM_LuFactor)->Args({1600, 0})->Args({1600, 1})->Args({6400, 0})->Args({6400, 1})
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 vlmfig::Case delta_case(int n, vlmfig::WakeModel wm) {
   vlmfig::Case c;

@@ -1,6 +1,8 @@
 // influence.cpp - see influence.hpp.
 #include "vlmfig/influence.hpp"
 
+#include "huge_pages.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -418,7 +420,7 @@ FastInfluence::FastInfluence(const Lattice& lat, const ImageSet& images, std::sp
     for (std::size_t m = 0; m < static_cast<std::size_t>(nc); ++m) push_imaged(b, leg(lines_l[ii], m), 1.0, images);
     for (std::size_t m = 0; m < static_cast<std::size_t>(nc); ++m) push_imaged(b, leg(lines_r[ii], m), 1.0, images);
   }
-  wing_.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  detail::resize_on_huge_pages(wing_, static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
   const std::size_t ncs = static_cast<std::size_t>(nc);
   const std::size_t per_strip = 3 * ncs * ni;
   // Tiles of control points: a strip's segments stay in cache for a tile.
@@ -499,7 +501,7 @@ void FastInfluence::matrix(const Wake& wake, const WakeClosure& closure, Eigen::
         w(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(i)) += sign * vn;
     }
   }
-  a.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  detail::resize_on_huge_pages(a, static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
   const Eigen::Index nc = lat.nchord;
   VLMFIG_PARALLEL_FOR(static_cast<double>(static_cast<Eigen::Index>(n)) * (1.0))
   for (Eigen::Index c = 0; c < static_cast<Eigen::Index>(n); ++c) a.col(c) = wing_.col(c) + w.col(c / nc);

@@ -2,6 +2,7 @@
 #include "vlmfig/kernels.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
@@ -10,9 +11,26 @@
 
 namespace vlmfig {
 
+double pow_half(double x) noexcept {
+  // Zeros, negatives, subnormals, infinities and NaN: pow's own rules
+  // (pow(-0, .5) = +0 where sqrt(-0) = -0).
+  if (!(x >= std::numeric_limits<double>::min() && x <= std::numeric_limits<double>::max())) return std::pow(x, 0.5);
+  const double s = std::sqrt(x);
+  // x - s^2 is exact as an FMA (Boldo & Daumas: the remainder of a
+  // correctly rounded square root is representable), and the exact root is
+  // s + d with d = (x - s^2) / (2 s) to a relative 1e-16.
+  const double r = std::fma(-s, s, x);
+  int e = 0;
+  (void)std::frexp(s, &e);
+  const double ulp = std::ldexp(1.0, e - std::numeric_limits<double>::digits);
+  if (std::fabs(r) < kPowHalfWindow * 2.0 * s * ulp) return s;
+  return std::pow(x, 0.5);
+}
+
 namespace {
-// SMAG: (x**2 + y**2 + z**2)**.5 with a real exponent (gfortran calls pow).
-double magnitude(Vec3 v) noexcept { return std::pow(v.x * v.x + v.y * v.y + v.z * v.z, 0.5); }
+// SMAG: (x**2 + y**2 + z**2)**.5 with a real exponent (gfortran calls pow):
+// pow_half gives pow's result to the bit.
+double magnitude(Vec3 v) noexcept { return pow_half(v.x * v.x + v.y * v.y + v.z * v.z); }
 }  // namespace
 
 Vec3 segment_velocity(const Segment& s, Vec3 p, KernelCutoffs cut) noexcept {

@@ -1,6 +1,8 @@
 // solver.cpp
 #include "vlmfig/solver.hpp"
 
+#include "huge_pages.hpp"
+
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -105,6 +107,7 @@ SolveStatus DenseSolver::factorize(const Eigen::MatrixXd& a, bool equilibrate, L
   } else {
 #ifdef VLMFIG_HAVE_LAPACK
     lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>();  // release the other back-end's factors
+    detail::resize_on_huge_pages(lapack_lu_, n_, n_);
     if (equilibrate) {
       lapack_lu_.noalias() = row_scale_.asDiagonal() * a;
     } else {

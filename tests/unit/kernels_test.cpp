@@ -1,6 +1,9 @@
 // Biot-Savart kernel against closed forms.
 #include "vlmfig/kernels.hpp"
 
+#include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numbers>
 
 #include "test_util.hpp"
@@ -73,4 +76,32 @@ TEST(Kernels, CutoffsGiveZeroNotNaN) {
   EXPECT_EQ(kInfluenceCutoffs.radius, static_cast<double>(1e-9f));
   EXPECT_EQ(kWakeCutoffs.radius, static_cast<double>(1e-7f));
   EXPECT_EQ(kWakeCutoffs.cross, static_cast<double>(1e-8f));
+}
+
+TEST(Kernels, PowHalfIsPowToTheBit) {
+  // pow_half must return pow(x, 0.5) exactly (the legacy kernel's SMAG).
+  // 10^7 arguments over the magnitudes the kernel sees (squared lengths
+  // 1e-12 .. 1e4 root chords^2, log-uniform): about 8,000 of them have
+  // pow(x, .5) != sqrt(x) (measured 1 in 1,225), so a pow_half that
+  // returned sqrt alone, or used too wide a window, fails here.
+  std::uint64_t s = 88172645463325252ull;
+  int mismatches = 0, pow_differs_from_sqrt = 0;
+  volatile double half = 0.5;  // keep the compiler from turning pow(x, .5) into sqrt
+  for (int i = 0; i < 10'000'000; ++i) {
+    s ^= s << 13;
+    s ^= s >> 7;
+    s ^= s << 17;
+    const double u = static_cast<double>(s >> 11) * 0x1.0p-53;
+    const double x = std::pow(10.0, -12.0 + 16.0 * u);
+    const double p = std::pow(x, half);
+    if (pow_half(x) != p) ++mismatches;
+    if (std::sqrt(x) != p) ++pow_differs_from_sqrt;
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(pow_differs_from_sqrt, 1000);  // the test exercises the hard cases
+  for (double x : {0.0, -0.0, -1.0, 1e-310, std::numeric_limits<double>::infinity(),
+                   std::numeric_limits<double>::quiet_NaN(), 4.0, 2.0}) {
+    const double p = std::pow(x, 0.5), q = pow_half(x);
+    EXPECT_TRUE((std::isnan(p) && std::isnan(q)) || (p == q && std::signbit(p) == std::signbit(q))) << x;
+  }
 }

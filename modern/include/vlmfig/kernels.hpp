@@ -52,6 +52,17 @@ inline constexpr KernelCutoffs kWakeCutoffs{static_cast<double>(1.0e-7f),
 // a vortex) subtends an angle of order 1.
 inline constexpr KernelCutoffs kRelativeCutoffs{1.0e-10, 1.0e-10, true};
 
+// pow(x, 0.5) to the bit, as the listing's x**.5 (gfortran calls pow),
+// at about half its cost. sqrt(x) is the correctly rounded root; glibc's
+// pow has a worst-case error of 0.54 ulp (sysdeps/ieee754/dbl-64/e_pow.c),
+// so where the exact root lies within kPowHalfWindow = 0.40 ulp of
+// sqrt(x), pow cannot return either neighbour of sqrt(x) (>= 0.60 ulp
+// away) and returns sqrt(x) itself. Otherwise (about 20% of arguments;
+// about 1 in 1,200 has pow and sqrt differ) it calls pow.
+// tests/unit/kernels_test.cpp checks the equality on 10^7 arguments.
+inline constexpr double kPowHalfWindow = 0.40;
+double pow_half(double x) noexcept;
+
 // Velocity induced at p by a unit-circulation segment.
 Vec3 segment_velocity(const Segment& s, Vec3 p, KernelCutoffs cut) noexcept;
 

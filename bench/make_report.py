@@ -76,6 +76,8 @@ big = json.load(open(os.path.join(out, "big_flat.json")))
 listed = json.load(open(os.path.join(out, "listed.json")))
 th = [json.load(open(os.path.join(out, "threads_%d.json" % t))) for t in (1, 2)]
 gb = json.load(open(os.path.join(out, "gbench.json")))
+_lp = os.path.join(out, "listed_gbench.json")
+lgb = json.load(open(_lp)) if os.path.exists(_lp) else {"benchmarks": []}
 
 def sh(cmd):
     try:
@@ -134,9 +136,15 @@ P.append("| compiler | %s |" % compiler)
 P.append("| build | %s, flags `%s`; kernels: AVX-512 intrinsics chosen at run time (%s) |" %
          (btype, cflags, "used" if "avx512f" in flags else "not available: portable loop"))
 P.append("| OS | %s |" % platform.platform())
+lu_b = bench("BM_LuFactor/6400/1/real_time") or bench("BM_LuFactor/1600/1/real_time")
+P.append("| LAPACK of the modern reference LU | %s |" % (lu_b.get("label", "?") if lu_b else "not measured"))
+legacy_lapack = sh("ldd %s | awk '/liblapack/ {print $3}'" % os.path.join(build, "bin", "vlmfig-legacy"))
+P.append("| LAPACK of the Fortran port (DGESV) | %s -> %s |" % (legacy_lapack or "?", sh("readlink -f %s" % legacy_lapack) if legacy_lapack else "?"))
+P.append("| load average while measuring | %s (bench/run.sh start) |" % open(os.path.join(out, "load.txt")).read().strip()
+         if os.path.exists(os.path.join(out, "load.txt")) else "| load average while measuring | ? |")
 P.append("")
 
-P.append("## Issue 6 floors")
+P.append("## Issue 6 floors (earlier targets)")
 P.append("")
 def find(n, m):
     for r in rows:
@@ -168,6 +176,84 @@ P.append("| 1 and 2 threads identical (20 x 20 relaxed GE) | CL %r / %r | %s |" 
          (th[0]["CL"], th[1]["CL"], "bit-for-bit" if same else "**differ**"))
 P.append("")
 
+def fit(model, key, per_iteration):
+    xs, ys = [], []
+    for r in rows:
+        if r["wake_model"] != model or r["chordwise"] < 10:
+            continue
+        t = r[key] / (r["iterations"] if per_iteration else 1)
+        if t > 1e-4:
+            xs.append(math.log(r["unknowns"])); ys.append(math.log(t))
+    if len(xs) < 2:
+        return float("nan")
+    mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+    return sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
+
+# ---- Issue 17 floors ----------------------------------------------------------
+def lbench(name):
+    for b in lgb["benchmarks"]:
+        if b["name"] == name:
+            return b
+    return None
+def ms(b):
+    return b["real_time"] * {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[b["time_unit"]]
+def median_of(name):
+    b = lbench(name + "_median") or lbench(name)
+    return ms(b) if b else float("nan")
+# The LU provider kernel's peak: OpenBLAS names its core type; Haswell and
+# Zen kernels are AVX2 (2 FMA x 4 lanes x 2 = 16 FLOP/cycle), SkylakeX and
+# later Intel kernels AVX-512 (32); anything else: the machine's peak.
+lu6 = bench("BM_LuFactor/6400/1/real_time")
+lu6e = bench("BM_LuFactor/6400/0/real_time")
+core = re.search(r"core (\w+)", lu6.get("label", "")) if lu6 else None
+core = core.group(1) if core else "?"
+lu_fpc = 16 if core in ("Haswell", "Zen") else (32 if core in ("SkylakeX", "Cooperlake", "SapphireRapids") else fpc)
+lu_peak = nproc * ghz * lu_fpc * 1e9
+lu_frac = lu6["FLOP/s"] / lu_peak if lu6 else float("nan")
+wake_k = None
+port_ms, modern_ms = median_of("BM_ListedPort"), median_of("BM_ListedModern/threads:1/write:1")
+inproc = port_ms / modern_ms if modern_ms == modern_ms and modern_ms > 0 else float("nan")
+b50 = big
+P.append("## Issue 17 floors")
+P.append("")
+P.append("| floor | measured | status |")
+P.append("|---|---|---|")
+P.append("| 40 x 40 flat, <= 0.15 s | %.3f s (influence %.3f, LU %.3f, wake velocities %.3f, loads %.3f) | %s |" %
+         (f40["wall_s"], f40["influence_s"], f40["factorisation_s"], f40["wake_velocities_s"], f40["loads_s"], ok(f40["wall_s"] <= 0.15)))
+P.append("| 50 x 120 flat, <= 5 s and <= 1 GiB | %.2f s, %.2f GiB (influence %.2f, LU %.2f) | %s |" %
+         (b50["wall_s"], b50["peak_rss_bytes"] / 2**30, b50["influence_s"], b50["factorisation_s"],
+          ok(b50["wall_s"] <= 5 and b50["peak_rss_bytes"] <= 2**30)))
+P.append("| 80 x 80 relaxed, converged, <= 20 s | %.1f s, %d iterations, converged %s | %s |" %
+         (r80["wall_s"], r80["iterations"], r80["converged"], ok(r80["wall_s"] <= 20 and r80["converged"])))
+P.append("| kernel >= 60%% of peak (station velocities 40 x 40, all cores) | %.0f%% | %s |" % (100 * kfrac, ok(kfrac >= 0.6)))
+P.append("| LU >= 50%% of the provider kernel's peak (dgetrf, n = 6400) | %.1f GFLOP/s of %.1f (%s kernels, %d FLOP/cycle/core): %.0f%% | %s |" %
+         (lu6["FLOP/s"] / 1e9 if lu6 else float("nan"), lu_peak / 1e9, core, lu_fpc, 100 * lu_frac, ok(lu_frac >= 0.5)))
+P.append("| wake-velocity phase exponent <= 1.3 (relaxed, per iteration, n = 10..80) | k = %.2f | %s |" %
+         (fit("relaxed", "wake_velocities_s", True), ok(fit("relaxed", "wake_velocities_s", True) <= 1.3)))
+P.append("| listed case >= 5x the port, in one process (BM_ListedPort / BM_ListedModern/threads:1/write:1, medians) | port %.2f ms, modern %.2f ms: %.1fx | %s |" %
+         (port_ms, modern_ms, inproc, ok(inproc >= 5)))
+P.append("")
+P.append("Same-run comparisons (ratios on this machine, this build):")
+P.append("")
+P.append("| comparison | A | B | A / B |")
+P.append("|---|---|---|---|")
+for n in (1600, 6400):
+    e, l = bench("BM_LuFactor/%d/0/real_time" % n), bench("BM_LuFactor/%d/1/real_time" % n)
+    if e and l:
+        P.append("| LU n = %d: Eigen PartialPivLU (%s) / LAPACK dgetrf | %.1f ms (%.1f GFLOP/s) | %.1f ms (%.1f GFLOP/s) | %.1f |" %
+                 (n, btype, ms(e), e["FLOP/s"] / 1e9, ms(l), l["FLOP/s"] / 1e9, ms(e) / ms(l)))
+for b in gb["benchmarks"]:
+    m = re.match(r"BM_WakeVelocities/(\d+)/0", b["name"])
+    if m:
+        t = next((x for x in gb["benchmarks"] if x["name"] == b["name"].replace("/%s/0" % m.group(1), "/%s/1" % m.group(1), 1)), None)
+        if t:
+            P.append("| wake-station velocities %sx%s: direct / treecode | %.2f ms | %.2f ms | %.1f |" %
+                     (m.group(1), m.group(1), ms(b), ms(t), ms(b) / ms(t)))
+if port_ms == port_ms:
+    P.append("| listed 1990 case in one process: port / modern legacy (1 thread, JSON written) | %.2f ms | %.2f ms | %.1f |" %
+             (port_ms, modern_ms, inproc))
+P.append("")
+
 P.append("## Kernel throughput")
 P.append("")
 P.append("FLOP per segment evaluation: %d (kernels.hpp kBatchFlopsPerSegment; add, multiply, sqrt, division = 1, FMA = 2)." % 63)
@@ -196,19 +282,6 @@ for r in rows + [big]:
         r["factorisations"], r["solve_s"], r["refinement_steps"], r["wake_velocities_s"], r["wake_update_s"],
         r["loads_s"]))
 P.append("")
-
-def fit(model, key, per_iteration):
-    xs, ys = [], []
-    for r in rows:
-        if r["wake_model"] != model or r["chordwise"] < 10:
-            continue
-        t = r[key] / (r["iterations"] if per_iteration else 1)
-        if t > 1e-4:
-            xs.append(math.log(r["unknowns"])); ys.append(math.log(t))
-    if len(xs) < 2:
-        return float("nan")
-    mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
-    return sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
 
 P.append("## Fitted cost exponents (time ~ N^k, least squares over n = 10..80, N = unknowns)")
 P.append("")

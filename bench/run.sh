@@ -29,6 +29,7 @@ for t in vlmfig vlmfig-legacy vlmfig_perf_case vlmfig_bench; do
   [ -x "$bin/$t" ] || { echo "bench/run.sh: $bin/$t missing (build it first)" >&2; exit 2; }
 done
 base=$root/bench/cases/ge10.toml
+cut -d' ' -f1-3 /proc/loadavg > "$out/load.txt"
 : > "$out/scaling.jsonl"
 for n in 5 10 20 40 80; do
   sp=$(python3 -c "print(1.0/$n)")
@@ -60,9 +61,12 @@ m = best([b + "/vlmfig", "run", case, "-o", out + "/listed_modern.json"])
 f = best([b + "/vlmfig-legacy", out + "/listed.nml", out + "/listed_fortran.txt"])
 print(json.dumps({"modern_s": m, "fortran_s": f}))
 PY
+echo "listed 1990 case in one process (BM_Listed*, 5 repetitions)" >&2
+"$bin/vlmfig_bench" --benchmark_filter='BM_Listed' --benchmark_repetitions=5 --benchmark_min_time=1 \
+  --benchmark_format=json --benchmark_out="$out/listed_gbench.json" --benchmark_out_format=json > /dev/null
 echo "google benchmark" >&2
-"$bin/vlmfig_bench" --benchmark_format=json --benchmark_out="$out/gbench.json" --benchmark_out_format=json \
-  --benchmark_min_time=0.5 > /dev/null
+"$bin/vlmfig_bench" --benchmark_filter='-BM_Listed' --benchmark_format=json --benchmark_out="$out/gbench.json" \
+  --benchmark_out_format=json --benchmark_min_time=0.5 > /dev/null
 python3 "$root/bench/make_report.py" "$out" "$build" > "$root/reports/performance.md.tmp"
 mv "$root/reports/performance.md.tmp" "$root/reports/performance.md"
 echo "wrote reports/performance.md" >&2

@@ -369,16 +369,19 @@ class PointPipeline {
     if (m_.suction_from_near_field_thrust) {
       unit.wi = mean_strip_downwash(lat_, unit.gamma, induced(w.solved_wake, unit.gamma, nf.le_points, nf.le_strip));
     } else {
-      const StationVelocities v1 = stations(w.solved_wake.left.empty() ? s_.wake : w.solved_wake, unit.gamma);
+      const StationVelocities v1 =
+          stations(w.solved_wake.left.empty() ? s_.wake : w.solved_wake, unit.gamma, /*trailing_edge_only=*/true);
       for (std::size_t j = 0; j < unit.wi.size(); ++j) unit.wi[j] = -(v1[j][0].z + v1[j + 1][0].z) / 2.0;
     }
     return unit;
   }
 
-  StationVelocities stations(const Wake& w, const Eigen::VectorXd& gam) {
+  // trailing_edge_only: the reference computes only the stations [j][0]
+  // (station_velocities_fast); the legacy path computes all, as the listing.
+  StationVelocities stations(const Wake& w, const Eigen::VectorXd& gam, bool trailing_edge_only = false) {
     PhaseTimer t(times_.wake_velocities_s);
     return fast_ ? station_velocities_fast(lat_, w, images_, gam, m_.wake_velocity_all_bound_vortices, closure_, core_,
-                                           wake_cut_)
+                                           wake_cut_, trailing_edge_only)
                  : station_velocities(lat_, w, images_, gam, m_.wake_velocity_all_bound_vortices, closure_);
   }
 

@@ -509,9 +509,10 @@ void FastInfluence::matrix(const Wake& wake, const WakeClosure& closure, Eigen::
 
 StationVelocities station_velocities_fast(const Lattice& lat, const Wake& wake, const ImageSet& images,
                                           const Eigen::VectorXd& gamma, bool all_bound_vortices,
-                                          const WakeClosure& closure, double core_radius, KernelCutoffs cut) {
+                                          const WakeClosure& closure, double core_radius, KernelCutoffs cut,
+                                          bool trailing_edge_only) {
   const int ns = lat.nspan;
-  const std::size_t nw = wake.left.empty() ? 0 : wake.left[0].nodes.size() - 1;
+  const std::size_t nw = wake.left.empty() || trailing_edge_only ? 0 : wake.left[0].nodes.size() - 1;
   const VortexSystem sys = make_vortex_system(lat, wake, images, gamma, all_bound_vortices, closure);
   StationVelocities out(static_cast<std::size_t>(ns) + 1);
   std::vector<std::pair<std::size_t, std::size_t>> flat;

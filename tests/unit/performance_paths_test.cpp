@@ -121,6 +121,18 @@ TEST(PerformancePaths, MatrixAndStationVelocitiesMatchScalarPath) {
         EXPECT_NEAR(vf[j][l].z, vs[j][l].z, kRoundOff * sc);
       }
     }
+    // The trailing-edge stations alone (the strip downwash WI): the same
+    // values to the bit (each station's sum runs over the same segments in
+    // the same order), one station per line.
+    const StationVelocities vt =
+        station_velocities_fast(s.lattice, s.wake, images, s.gamma, true, closure, 0.0, kWakeCutoffs, true);
+    ASSERT_EQ(vt.size(), vf.size());
+    for (std::size_t j = 0; j < vt.size(); ++j) {
+      ASSERT_EQ(vt[j].size(), 1u);
+      EXPECT_EQ(vt[j][0].x, vf[j][0].x);
+      EXPECT_EQ(vt[j][0].y, vf[j][0].y);
+      EXPECT_EQ(vt[j][0].z, vf[j][0].z);
+    }
     // Only the last bound vortex (Q5 quirk) and points off the sheet.
     const StationVelocities ls = station_velocities(s.lattice, s.wake, images, s.gamma, false, closure);
     const StationVelocities lf = station_velocities_fast(s.lattice, s.wake, images, s.gamma, false, closure);

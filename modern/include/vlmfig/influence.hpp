@@ -121,10 +121,13 @@ class FastInfluence {
   Eigen::MatrixXd wing_;  // n_r . (wing part of horseshoe c)
 };
 
+// trailing_edge_only: only the stations at the trailing edge ([j][0], each
+// line's first station; the strip downwash WI needs no more), each
+// out[j] then of size 1; the same values as the full call's [j][0].
 StationVelocities station_velocities_fast(const Lattice& lat, const Wake& wake, const ImageSet& images,
                                           const Eigen::VectorXd& gamma, bool all_bound_vortices,
                                           const WakeClosure& closure, double core_radius = 0.0,
-                                          KernelCutoffs cut = kWakeCutoffs);
+                                          KernelCutoffs cut = kWakeCutoffs, bool trailing_edge_only = false);
 
 std::vector<Vec3> induced_velocities_fast(const Lattice& lat, const Wake& wake, const ImageSet& images,
                                           const Eigen::VectorXd& gamma, const WakeClosure& closure,

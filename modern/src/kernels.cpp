@@ -1,7 +1,9 @@
 // kernels.cpp - see kernels.hpp for the formula and its source.
 #include "vlmfig/kernels.hpp"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 
@@ -16,13 +18,17 @@ double pow_half(double x) noexcept {
   // (pow(-0, .5) = +0 where sqrt(-0) = -0).
   if (!(x >= std::numeric_limits<double>::min() && x <= std::numeric_limits<double>::max())) return std::pow(x, 0.5);
   const double s = std::sqrt(x);
-  // x - s^2 is exact as an FMA (Boldo & Daumas: the remainder of a
-  // correctly rounded square root is representable), and the exact root is
-  // s + d with d = (x - s^2) / (2 s) to a relative 1e-16.
-  const double r = std::fma(-s, s, x);
-  int e = 0;
-  (void)std::frexp(s, &e);
-  const double ulp = std::ldexp(1.0, e - std::numeric_limits<double>::digits);
+  // The remainder r = x - s^2 (exact with an FMA: Boldo & Daumas, the
+  // remainder of a correctly rounded square root is representable; here
+  // from Dekker's exact product, without an FMA instruction in the default
+  // build): the exact root is s + d with d = r / (2 s) to a relative 1e-16.
+  const double c = 134217729.0 * s;  // Veltkamp split, 2^27 + 1
+  const double hi = c - (c - s), lo = s - hi;
+  const double p = s * s;
+  const double err = ((hi * hi - p) + 2.0 * hi * lo) + lo * lo;  // s^2 - p exactly
+  const double r = (x - p) - err;                               // x - p exact (Sterbenz)
+  // ulp(s) = 2^(exponent of s - 52), s being normal.
+  const double ulp = std::bit_cast<double>(std::bit_cast<std::uint64_t>(s) & 0x7ff0000000000000ull) * 0x1p-52;
   if (std::fabs(r) < kPowHalfWindow * 2.0 * s * ulp) return s;
   return std::pow(x, 0.5);
 }

@@ -53,14 +53,16 @@ inline constexpr KernelCutoffs kWakeCutoffs{static_cast<double>(1.0e-7f),
 inline constexpr KernelCutoffs kRelativeCutoffs{1.0e-10, 1.0e-10, true};
 
 // pow(x, 0.5) to the bit, as the listing's x**.5 (gfortran calls pow),
-// at about half its cost. sqrt(x) is the correctly rounded root; glibc's
-// pow has a worst-case error of 0.54 ulp (sysdeps/ieee754/dbl-64/e_pow.c),
-// so where the exact root lies within kPowHalfWindow = 0.40 ulp of
-// sqrt(x), pow cannot return either neighbour of sqrt(x) (>= 0.60 ulp
-// away) and returns sqrt(x) itself. Otherwise (about 20% of arguments;
-// about 1 in 1,200 has pow and sqrt differ) it calls pow.
-// tests/unit/kernels_test.cpp checks the equality on 10^7 arguments.
-inline constexpr double kPowHalfWindow = 0.40;
+// at a fraction of its cost. sqrt(x) is the correctly rounded root. glibc's
+// pow (sysdeps/ieee754/dbl-64/e_pow.c) states its error as at most
+// 0.509 ulp from its exp plus |y log x| * 1.3 * 2^-68 * 2^53 ulp from its
+// log: for y = 0.5 and every normal x (|log x| <= 709) under 0.53 ulp. So
+// where the exact root lies within kPowHalfWindow = 0.45 ulp of sqrt(x),
+// pow cannot return a neighbour of sqrt(x) (0.55 ulp or more away) and
+// returns sqrt(x) itself; the other ~10 % of arguments call pow (about 1 in
+// 1,200 has pow and sqrt differ). tests/unit/kernels_test.cpp checks the
+// equality on 10^7 arguments.
+inline constexpr double kPowHalfWindow = 0.45;
 double pow_half(double x) noexcept;
 
 // Velocity induced at p by a unit-circulation segment.

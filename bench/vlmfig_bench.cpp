@@ -11,6 +11,7 @@
 #include "vlmfig/influence.hpp"
 #include "vlmfig/kernels.hpp"
 #include "vlmfig/parallel.hpp"
+#include "vlmfig/treecode.hpp"
 
 namespace {
 
@@ -95,6 +96,42 @@ void BM_StationVelocities(benchmark::State& state) {
   state.counters["FLOP/s"] = benchmark::Counter(segs * vlmfig::kBatchFlopsPerSegment, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_StationVelocities)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+
+// ---- Treecode (issue 17; treecode.hpp) ----
+// All cores: the velocities at all wake stations of bench/cases/ge10.toml's
+// flat wake at n x n (2n nodes at 1/n, h/b 0.3 ground images, no core, no
+// closure), by the direct sum (second argument 0) or the treecode (1, at
+// any size: the threshold is set to 0 for the run). Counters: the points,
+// the segments, and "pairs/s" = points x segments per second (the direct
+// sum's work; for the treecode an equivalent rate).
+void BM_WakeVelocities(benchmark::State& state) {
+  vlmfig::set_thread_count(0);
+  const int n = static_cast<int>(state.range(0));
+  const bool tree = state.range(1) != 0;
+  const auto c = delta_case(n, vlmfig::WakeModel::flat);
+  const auto s = vlmfig::solve_point(c, vlmfig::operating_points(c).at(0));
+  vlmfig::ImageSet images;
+  images.ground = vlmfig::make_ground_plane(0.3 * s.planform.span, 15.0 * 3.14159265358979 / 180.0, true);
+  const vlmfig::WakeClosure closure{};
+  const double before = vlmfig::treecode_min_pairs();
+  vlmfig::set_treecode(tree);
+  vlmfig::set_treecode_min_pairs(0.0);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(vlmfig::station_velocities_fast(s.lattice, s.wake, images, s.gamma, true, closure));
+  vlmfig::set_treecode(true);
+  vlmfig::set_treecode_min_pairs(before);
+  const auto sys = vlmfig::make_vortex_system(s.lattice, s.wake, images, s.gamma, true, closure);
+  const double points = static_cast<double>((s.lattice.nspan + 1) * (c.wake.nodes + 1));
+  state.counters["points"] = points;
+  state.counters["segments"] = static_cast<double>(sys.segments.size());
+  state.counters["pairs/s"] = benchmark::Counter(static_cast<double>(state.iterations()) * points *
+                                                     static_cast<double>(sys.segments.size()),
+                                                 benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_WakeVelocities)
+    ->ArgsProduct({{20, 40, 80}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
+// ---- end treecode ----
 
 }  // namespace
 

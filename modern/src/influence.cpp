@@ -1,5 +1,6 @@
 // influence.cpp - see influence.hpp.
 #include "vlmfig/influence.hpp"
+#include "vlmfig/treecode.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -370,13 +371,24 @@ VortexSystem make_vortex_system(const Lattice& lat, const Wake& wake, const Imag
 }
 
 namespace {
-// system_velocity at many points, segments in chunks of kSegmentChunk for a
+// system_velocity at many points: above the treecode's threshold
+// (use_treecode) by the treecode; else directly, segments in chunks of kSegmentChunk for a
 // tile of kPointTile points (the chunk stays in cache; the per-point sum is
 // the chunks' sums in order, the same for any thread count).
 std::vector<Vec3> system_velocities(const VortexSystem& s, const std::vector<Vec3>& pts, KernelCutoffs cut,
                                     double core2) {
-  std::vector<Vec3> out(pts.size());
   const std::size_t np = pts.size(), ns = s.segments.size();
+  if (use_treecode(np, ns, core2)) {
+    // Segments by the treecode (treecode.hpp), closures directly.
+    std::vector<Vec3> out = tree_velocities(s.segments, pts, cut);
+    const std::size_t nc = s.closure_g.size();
+    VLMFIG_PARALLEL_FOR(static_cast<double>(np) * static_cast<double>(nc))
+    for (std::size_t q = 0; q < np; ++q)
+      for (std::size_t j = 0; j < nc; ++j)
+        out[q] += s.closure_g[j] * semi_infinite_velocity_cored(s.closure_start[j], s.closure_dir[j], pts[q], cut, core2);
+    return out;
+  }
+  std::vector<Vec3> out(pts.size());
   const std::size_t ntiles = (np + kPointTile - 1) / kPointTile;
   VLMFIG_PARALLEL_FOR(static_cast<double>(np) * static_cast<double>(ns) / static_cast<double>(ntiles ? ntiles : 1))
   for (std::size_t t = 0; t < ntiles; ++t) {

@@ -28,9 +28,9 @@
 // docs/performance.md ("Treecode") gives the measured errors of the
 // performance cases (at most 5.8e-11 with the defaults).
 //
-// Not covered: the vortex core (Model::wake_vortex_core changes the kernel
-// in the far field); use_treecode() returns false with a core, and the
-// callers keep the direct sum. The semi-infinite closures are summed
+// Not covered: the vortex core (Model::wake_vortex_core, on in the
+// reference variant, changes the kernel in the far field); use_treecode()
+// returns false with a core, and the callers keep the direct sum. The semi-infinite closures are summed
 // directly by the callers (a few per trailing line).
 #pragma once
 

@@ -138,7 +138,7 @@ P.append("| build | %s, flags `%s`; kernels: AVX-512 intrinsics chosen at run ti
 P.append("| OS | %s |" % platform.platform())
 lu_b = bench("BM_LuFactor/6400/1/real_time") or bench("BM_LuFactor/1600/1/real_time")
 P.append("| LAPACK of the modern reference LU | %s |" % (lu_b.get("label", "?") if lu_b else "not measured"))
-legacy_lapack = sh("ldd %s | awk '/liblapack/ {print $3}'" % os.path.join(build, "bin", "vlmfig-legacy"))
+legacy_lapack = sh("ldd %s | awk '/liblapack|libopenblas/ {print $3; exit}'" % os.path.join(build, "bin", "vlmfig-legacy"))
 P.append("| LAPACK of the Fortran port (DGESV) | %s -> %s |" % (legacy_lapack or "?", sh("readlink -f %s" % legacy_lapack) if legacy_lapack else "?"))
 P.append("| load average while measuring | %s (bench/run.sh start) |" % open(os.path.join(out, "load.txt")).read().strip()
          if os.path.exists(os.path.join(out, "load.txt")) else "| load average while measuring | ? |")
@@ -199,7 +199,7 @@ def ms(b):
     return b["real_time"] * {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[b["time_unit"]]
 def median_of(name):
     b = lbench(name + "_median") or lbench(name)
-    return ms(b) if b else float("nan")
+    return ms(b) if b and not b.get("error_occurred") else float("nan")
 # The LU provider kernel's peak: OpenBLAS names its core type; Haswell and
 # Zen kernels are AVX2 (2 FMA x 4 lanes x 2 = 16 FLOP/cycle), SkylakeX and
 # later Intel kernels AVX-512 (32); anything else: the machine's peak.
@@ -247,7 +247,7 @@ for b in gb["benchmarks"]:
     if m:
         t = next((x for x in gb["benchmarks"] if x["name"] == b["name"].replace("/%s/0" % m.group(1), "/%s/1" % m.group(1), 1)), None)
         if t:
-            P.append("| wake-station velocities %sx%s: direct / treecode | %.2f ms | %.2f ms | %.1f |" %
+            P.append("| wake-station velocities %sx%s, no vortex core: direct / treecode | %.2f ms | %.2f ms | %.1f |" %
                      (m.group(1), m.group(1), ms(b), ms(t), ms(b) / ms(t)))
 if port_ms == port_ms:
     P.append("| listed 1990 case in one process: port / modern legacy (1 thread, JSON written) | %.2f ms | %.2f ms | %.1f |" %

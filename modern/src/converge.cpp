@@ -212,7 +212,13 @@ ConvergenceStudy converge(const Case& base, std::vector<LatticeSize> lattices) {
     c.derivatives.flaps = !c.flaps.empty();
     const auto issues = validate(c);
     if (!issues.empty()) {
-      std::string msg = "lattice " + std::to_string(l.chordwise) + "x" + std::to_string(l.spanwise) + ":";
+      // Built piecewise: GCC 12 at -O3 reports a false -Wrestrict on the
+      // chained operator+ (GCC bug 105329), as in case.cpp.
+      std::string msg = "lattice ";
+      msg += std::to_string(l.chordwise);
+      msg += 'x';
+      msg += std::to_string(l.spanwise);
+      msg += ':';
       for (const auto& i : issues) msg += " " + describe(i) + ";";
       throw InputError(msg);
     }
@@ -250,7 +256,9 @@ ConvergenceStudy converge(const Case& base, std::vector<LatticeSize> lattices) {
       col("dCL_dalpha").push_back(d.dCL_dalpha_per_deg);
       col("dCM_dalpha").push_back(d.dCM_dalpha_per_deg);
       for (std::size_t f = 0; f < nflaps; ++f) {
-        const std::string i = "[" + std::to_string(f) + "]";
+        std::string i = "[";  // piecewise: the same false -Wrestrict as above
+        i += std::to_string(f);
+        i += ']';
         col("dCL_ddelta" + i).push_back(f < d.dCL_ddelta_per_deg.size() ? std::optional<double>(d.dCL_ddelta_per_deg[f])
                                                                          : std::nullopt);
         col("dCM_ddelta" + i).push_back(f < d.dCM_ddelta_per_deg.size() ? std::optional<double>(d.dCM_ddelta_per_deg[f])

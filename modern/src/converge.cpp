@@ -219,7 +219,11 @@ ConvergenceStudy converge(const Case& base, std::vector<LatticeSize> lattices) {
       msg += 'x';
       msg += std::to_string(l.spanwise);
       msg += ':';
-      for (const auto& i : issues) msg += " " + describe(i) + ";";
+      for (const auto& i : issues) {
+        msg += ' ';
+        msg += describe(i);
+        msg += ';';
+      }
       throw InputError(msg);
     }
     runs.push_back(analyze_case(c));  // [model] method: lattice or lifting line

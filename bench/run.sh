@@ -62,10 +62,8 @@ f = best([b + "/vlmfig-legacy", out + "/listed.nml", out + "/listed_fortran.txt"
 print(json.dumps({"modern_s": m, "fortran_s": f}))
 PY
 echo "listed 1990 case in one process (BM_Listed*, 5 repetitions)" >&2
-# stdout to a file, not /dev/null: BM_ListedPort connects the port's unit 6 to
-# /dev/null itself, and gfortran refuses a file already connected (stdout).
 "$bin/vlmfig_bench" --benchmark_filter='BM_Listed' --benchmark_repetitions=5 --benchmark_min_time=1 \
-  --benchmark_format=json --benchmark_out="$out/listed_gbench.json" --benchmark_out_format=json > "$out/listed.stdout"
+  --benchmark_format=json --benchmark_out="$out/listed_gbench.json" --benchmark_out_format=json > /dev/null
 echo "google benchmark" >&2
 "$bin/vlmfig_bench" --benchmark_filter='-BM_Listed' --benchmark_format=json --benchmark_out="$out/gbench.json" \
   --benchmark_out_format=json --benchmark_min_time=0.5 > /dev/null

@@ -257,9 +257,11 @@ class BenchDir {
 
 void BM_ListedPort(benchmark::State& state) {
   const BenchDir dir;
-  const std::string out9 = dir.file("fort.9"), result = dir.file("result.txt");
+  // Unit 6 to a file of its own, not /dev/null: gfortran refuses to connect
+  // a file that another unit (stdout, when it is /dev/null) already has.
+  const std::string out6 = dir.file("fort.6"), out9 = dir.file("fort.9"), result = dir.file("result.txt");
   for (auto _ : state)
-    if (vlmfig_legacy_listed_run("/dev/null", out9.c_str(), result.c_str()) != 0) {
+    if (vlmfig_legacy_listed_run(out6.c_str(), out9.c_str(), result.c_str()) != 0) {
       state.SkipWithError("vlmfig_legacy_listed_run failed");
       break;
     }

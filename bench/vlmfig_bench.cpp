@@ -22,6 +22,7 @@
 #include "vlmfig/treecode.hpp"
 #include "vlmfig/io/toml_reader.hpp"
 #include "vlmfig/io/writers.hpp"
+#include "scaling_case.hpp"
 #include "vlmlib.h"
 
 namespace {
@@ -94,19 +95,7 @@ void BM_LuFactor(benchmark::State& state) {
 BENCHMARK(BM_LuFactor)->Args({1600, 0})->Args({1600, 1})->Args({6400, 0})->Args({6400, 1})
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
-vlmfig::Case delta_case(int n, vlmfig::WakeModel wm) {
-  vlmfig::Case c;
-  c.planform.leading_edge_sweep_deg = {70.0};
-  c.lattice.chordwise = n;
-  c.lattice.spanwise = n;
-  c.wake.model = wm;
-  c.wake.nodes = 2 * n;
-  c.wake.node_spacing = 1.0 / n;
-  c.wake.max_iterations = 60;
-  c.flight.alpha_deg = {15.0};
-  c.flight.height_over_span = {0.3};
-  return c;
-}
+vlmfig::Case delta_case(int n, vlmfig::WakeModel wm) { return vlmfig::bench::scaling_delta_case(n, wm, 60); }
 
 // All cores: one flat-wake point in ground effect (assembly + LU + loads).
 void BM_FlatPoint(benchmark::State& state) {

@@ -8,6 +8,8 @@ if(VLMFIG_WERROR)
   list(APPEND _w -Werror)
 endif()
 target_compile_options(vlmfig_unit_tests PRIVATE ${_w})
+# bench/scaling_case.hpp: the scaling-table case the treecode and performance-path tests check.
+target_include_directories(vlmfig_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 target_compile_definitions(vlmfig_unit_tests PRIVATE
   VLMFIG_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
   VLMFIG_CLI="$<TARGET_FILE:vlmfig_cli>"

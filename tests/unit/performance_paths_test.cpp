@@ -7,6 +7,7 @@
 #include <limits>
 #include <random>
 
+#include "scaling_case.hpp"
 #include "test_util.hpp"
 #include "vlmfig/analysis.hpp"
 #include "vlmfig/images.hpp"
@@ -20,16 +21,7 @@ namespace {
 
 // A relaxed-wake reference case on the 70 deg delta: n x n, 2n wake nodes.
 Case delta(int n, std::optional<double> h_over_b) {
-  Case c;
-  c.planform.leading_edge_sweep_deg = {70.0};
-  c.lattice.chordwise = n;
-  c.lattice.spanwise = n;
-  c.wake.nodes = 2 * n;
-  c.wake.node_spacing = 1.0 / n;
-  c.wake.max_iterations = 4;
-  c.flight.alpha_deg = {15.0};
-  if (h_over_b) c.flight.height_over_span = {*h_over_b};
-  return c;
+  return bench::scaling_delta_case(n, WakeModel::relaxed, 4, h_over_b);
 }
 
 double max_abs(const std::vector<Vec3>& v) {

@@ -10,6 +10,7 @@
 #include <utility>
 #include <string>
 
+#include "scaling_case.hpp"
 #include "vlmfig/analysis.hpp"
 #include "vlmfig/influence.hpp"
 #include "vlmfig/parallel.hpp"
@@ -27,16 +28,7 @@ struct System {
 };
 
 System delta_system(int n, WakeModel model) {
-  Case c;
-  c.planform.leading_edge_sweep_deg = {70.0};
-  c.lattice.chordwise = n;
-  c.lattice.spanwise = n;
-  c.wake.model = model;
-  c.wake.nodes = 2 * n;
-  c.wake.node_spacing = 1.0 / n;
-  c.wake.max_iterations = 30;
-  c.flight.alpha_deg = {15.0};
-  c.flight.height_over_span = {0.3};
+  const Case c = bench::scaling_delta_case(n, model, 30);
   const PointSolution s = solve_point(c, operating_points(c).at(0));
   ImageSet images;
   images.ground = make_ground_plane(0.3 * s.planform.span, 15.0 * std::numbers::pi / 180.0, true);

@@ -101,6 +101,7 @@ Vec3 batch_kernel(const double* __restrict ax, const double* __restrict ay, cons
                   const double* __restrict bx, const double* __restrict by, const double* __restrict bz,
                   const double* __restrict g, std::size_t n, double px, double py, double pz, double radius,
                   double cross2, double core2, bool relative) noexcept {
+  const double radius2 = radius * radius;
   double vx = 0.0, vy = 0.0, vz = 0.0;
   for (std::size_t j = 0; j < n; ++j) {
     const double r0x = bx[j] - ax[j], r0y = by[j] - ay[j], r0z = bz[j] - az[j];
@@ -115,11 +116,17 @@ Vec3 batch_kernel(const double* __restrict ax, const double* __restrict ay, cons
     if (!(c2 > (relative ? cross2 * r1s * r2s : cross2))) continue;
     const double r1m = std::sqrt(r1s);
     const double r2m = std::sqrt(r2s);
-    const double rad = relative ? radius * std::sqrt(r0x * r0x + r0y * r0y + r0z * r0z) : radius;
+    const double r0s = r0x * r0x + r0y * r0y + r0z * r0z;
+    // |r1| > radius |r0| compared squared (no third root).
+    const bool in1 = relative ? r1s > radius2 * r0s : r1m > radius;
+    const bool in2 = relative ? r2s > radius2 * r0s : r2m > radius;
+    // r0.r1/|r1| - r0.r2/|r2| = (r0.r1 |r2| - r0.r2 |r1|) / (|r1| |r2|): the two
+    // quotients and the final one in a single division. |r1| |r2| > 0 here,
+    // since c2 > 0 and c2 <= |r1|^2 |r2|^2.
     double f = 0.0;
-    if (r1m > rad) f = (r0x * r1x + r0y * r1y + r0z * r1z) / r1m;
-    if (r2m > rad) f -= (r0x * r2x + r0y * r2y + r0z * r2z) / r2m;
-    const double k = g[j] * f / (c2 + core2 * (r0x * r0x + r0y * r0y + r0z * r0z));
+    if (in1) f = (r0x * r1x + r0y * r1y + r0z * r1z) * r2m;
+    if (in2) f -= (r0x * r2x + r0y * r2y + r0z * r2z) * r1m;
+    const double k = g[j] * f / (r1m * r2m * (c2 + core2 * r0s));
     vx += k * cx;
     vy += k * cy;
     vz += k * cz;
@@ -162,15 +169,17 @@ __attribute__((target("avx512f"), always_inline)) inline Block block_avx512(
   const __m512d d1 = _mm512_fmadd_pd(r0z, r1z, _mm512_fmadd_pd(r0y, r1y, _mm512_mul_pd(r0x, r1x)));
   const __m512d d2 = _mm512_fmadd_pd(r0z, r2z, _mm512_fmadd_pd(r0y, r2y, _mm512_mul_pd(r0x, r2x)));
   const __m512d r0s = _mm512_fmadd_pd(r0z, r0z, _mm512_fmadd_pd(r0y, r0y, _mm512_mul_pd(r0x, r0x)));
-  const __m512d rad = relative ? _mm512_mul_pd(RAD, _mm512_maskz_sqrt_pd(full, r0s)) : RAD;
   const __m512d cr2 = relative ? _mm512_mul_pd(CR2, _mm512_mul_pd(r1s, r2s)) : CR2;
-  const __mmask8 in1 = _mm512_cmp_pd_mask(r1m, rad, _CMP_GT_OQ);
-  const __mmask8 in2 = _mm512_cmp_pd_mask(r2m, rad, _CMP_GT_OQ);
+  // Relative cut-off |r1| > radius |r0| compared squared (RAD holds radius^2 then).
+  const __m512d rad2 = relative ? _mm512_mul_pd(RAD, r0s) : RAD;
+  const __mmask8 in1 = _mm512_cmp_pd_mask(relative ? r1s : r1m, rad2, _CMP_GT_OQ);
+  const __mmask8 in2 = _mm512_cmp_pd_mask(relative ? r2s : r2m, rad2, _CMP_GT_OQ);
   const __mmask8 on = static_cast<__mmask8>(_mm512_cmp_pd_mask(c2, cr2, _CMP_GT_OQ) & m);
-  const __m512d q1 = _mm512_maskz_div_pd(in1, d1, r1m);
-  const __m512d q2 = _mm512_maskz_div_pd(in2, d2, r2m);
-  const __m512d k =
-      _mm512_maskz_div_pd(on, _mm512_mul_pd(G, _mm512_sub_pd(q1, q2)), _mm512_fmadd_pd(CO2, r0s, c2));
+  // d1/|r1| - d2/|r2| = (d1 |r2| - d2 |r1|) / (|r1| |r2|): one division a lane
+  // (the unit that divides also takes the roots: it bounds the kernel).
+  const __m512d num = _mm512_sub_pd(_mm512_maskz_mul_pd(in1, d1, r2m), _mm512_maskz_mul_pd(in2, d2, r1m));
+  const __m512d k = _mm512_maskz_div_pd(on, _mm512_mul_pd(G, num),
+                                        _mm512_mul_pd(_mm512_mul_pd(r1m, r2m), _mm512_fmadd_pd(CO2, r0s, c2)));
   return {_mm512_mul_pd(k, cx), _mm512_mul_pd(k, cy), _mm512_mul_pd(k, cz)};
 }
 
@@ -184,7 +193,8 @@ __attribute__((target("avx512f"))) Vec3 batch_kernel_avx512(
     const double* __restrict g, std::size_t n, double px, double py, double pz, double radius, double cross2,
     double core2, bool relative) noexcept {
   const __m512d PX = _mm512_set1_pd(px), PY = _mm512_set1_pd(py), PZ = _mm512_set1_pd(pz);
-  const __m512d RAD = _mm512_set1_pd(radius), CR2 = _mm512_set1_pd(cross2), CO2 = _mm512_set1_pd(core2);
+  const __m512d RAD = _mm512_set1_pd(relative ? radius * radius : radius), CR2 = _mm512_set1_pd(cross2),
+                CO2 = _mm512_set1_pd(core2);
   __m512d sx = _mm512_setzero_pd(), sy = _mm512_setzero_pd(), sz = _mm512_setzero_pd();
   for (std::size_t j = 0; j < n; j += 8) {
     const Block b = block_avx512(ax + j, ay + j, az + j, bx + j, by + j, bz + j, g + j, tail_mask(n - j), PX, PY,
@@ -208,7 +218,8 @@ __attribute__((target("avx512f"))) void each_kernel_avx512(
     const double* __restrict g, std::size_t n, double px, double py, double pz, double radius, double cross2,
     bool relative, double* __restrict ox, double* __restrict oy, double* __restrict oz) noexcept {
   const __m512d PX = _mm512_set1_pd(px), PY = _mm512_set1_pd(py), PZ = _mm512_set1_pd(pz);
-  const __m512d RAD = _mm512_set1_pd(radius), CR2 = _mm512_set1_pd(cross2), CO2 = _mm512_setzero_pd();
+  const __m512d RAD = _mm512_set1_pd(relative ? radius * radius : radius), CR2 = _mm512_set1_pd(cross2),
+                CO2 = _mm512_setzero_pd();
   const __m512d S = _mm512_set1_pd(0.25 / std::numbers::pi);
   for (std::size_t j = 0; j < n; j += 8) {
     const __mmask8 m = tail_mask(n - j);

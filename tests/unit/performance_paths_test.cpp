@@ -48,18 +48,23 @@ TEST(PerformancePaths, BatchKernelMatchesScalarKernel) {
     g.push_back(u(rng));
     b.push(segs.back(), g.back());
   }
-  // A point on one segment's line and one at an endpoint exercise the cut-offs.
+  // A point on one segment's line and one at an endpoint exercise the cut-offs;
+  // the scalar kernel is the listing's formula (three divisions, |r0| rooted
+  // for the relative cut-off), the batch kernel's is rearranged (one
+  // division, squared comparison): both cut-off kinds, both bodies.
   const Vec3 on_line = segs[3].a + 0.5 * (segs[3].b - segs[3].a);
-  for (const Vec3 p : {Vec3{0.1, -0.2, 0.3}, on_line, segs[5].b}) {
-    for (bool simd : {false, true}) {
-      set_simd_kernels(simd);
-      Vec3 expected{};
-      for (std::size_t j = 0; j < segs.size(); ++j) expected += g[j] * segment_velocity(segs[j], p, kWakeCutoffs);
-      const Vec3 got = batch_velocity(b, 0, b.size(), p, kWakeCutoffs);
-      const double scale = std::max({std::fabs(expected.x), std::fabs(expected.y), std::fabs(expected.z), 1.0});
-      EXPECT_NEAR(got.x, expected.x, kRoundOff * scale) << "simd " << simd;
-      EXPECT_NEAR(got.y, expected.y, kRoundOff * scale) << "simd " << simd;
-      EXPECT_NEAR(got.z, expected.z, kRoundOff * scale) << "simd " << simd;
+  for (const KernelCutoffs cut : {kWakeCutoffs, kRelativeCutoffs}) {
+    for (const Vec3 p : {Vec3{0.1, -0.2, 0.3}, on_line, segs[5].b}) {
+      for (bool simd : {false, true}) {
+        set_simd_kernels(simd);
+        Vec3 expected{};
+        for (std::size_t j = 0; j < segs.size(); ++j) expected += g[j] * segment_velocity(segs[j], p, cut);
+        const Vec3 got = batch_velocity(b, 0, b.size(), p, cut);
+        const double scale = std::max({std::fabs(expected.x), std::fabs(expected.y), std::fabs(expected.z), 1.0});
+        EXPECT_NEAR(got.x, expected.x, kRoundOff * scale) << "simd " << simd << " relative " << cut.relative;
+        EXPECT_NEAR(got.y, expected.y, kRoundOff * scale) << "simd " << simd << " relative " << cut.relative;
+        EXPECT_NEAR(got.z, expected.z, kRoundOff * scale) << "simd " << simd << " relative " << cut.relative;
+      }
     }
   }
   set_simd_kernels(true);

@@ -125,8 +125,13 @@ bool simd_kernels() noexcept;
 // Floating-point operations of the batch kernel per segment, counting every
 // add, multiply, sqrt and division as one (an FMA as two): 9 for r0, r1,
 // r2; 9 cross product; 5 |c|^2; 10 |r1|^2, |r2|^2; 2 sqrt; 10 dot
-// products; 2 divisions; 1 difference; 5 |r0|^2; 2 core; 1 times Gamma;
-// 1 division; 6 accumulation.
-inline constexpr int kBatchFlopsPerSegment = 63;
+// products; 3 for d1 |r2| - d2 |r1|; 5 |r0|^2; 2 core; 2 for |r1| |r2|
+// times the denominator; 1 times Gamma; 1 division; 6 accumulation
+// (relative cut-offs add 3 multiplies, not counted).
+inline constexpr int kBatchFlopsPerSegment = 65;
+// Square roots and divisions per segment (AVX-512: per lane of 8). They
+// share one unit (BM_SqrtDivProbe), which bounds the kernel's rate.
+inline constexpr int kBatchSqrtPerSegment = 2;
+inline constexpr int kBatchDivPerSegment = 1;
 
 }  // namespace vlmfig

@@ -103,6 +103,19 @@ elif "avx512f" in flags or ("avx2" in flags and "fma" in flags):
     fpc, isa = 16, "AVX2/AVX-512 on 256-bit datapaths, 2 FMA pipes: 2 x 4 x 2"
 else:
     fpc, isa = 4, "SSE2, no FMA: 2 pipes x 2 lanes"
+reported_ghz = ghz
+# The effective clock of one busy core (BM_ClockProbe, dependent adds, the
+# largest of its repetitions); the peak uses the larger of it and the
+# reported clock, so a boost above the reported clock does not inflate the
+# fractions of peak.
+_probes = [b["adds/s"] for b in gb["benchmarks"]
+           if b.get("name", "").startswith("BM_ClockProbe/repeats") and b.get("run_type") == "iteration"
+           and "adds/s" in b and not b.get("error_occurred")]
+measured_ghz = max(_probes) / 1e9 if _probes else None
+_p2 = [b["adds/s"] for b in gb["benchmarks"] if b.get("name", "").startswith("BM_ClockProbe") and "threads:2" in b["name"]
+       and "adds/s" in b and not b.get("error_occurred")]
+measured_ghz_2 = _p2[0] / 1e9 if _p2 else None
+ghz = max(reported_ghz, measured_ghz or 0.0)
 peak = nproc * ghz * fpc * 1e9
 
 cache = open(os.path.join(build, "CMakeCache.txt")).read()
@@ -129,9 +142,12 @@ P.append("## Machine and build")
 P.append("")
 P.append("| item | value |")
 P.append("|---|---|")
-P.append("| CPU | %s (family %s), %d cores (nproc), %.3f GHz |" % (model, family, nproc, ghz))
+P.append("| CPU | %s (family %s), %d cores (nproc), %.3f GHz reported, %s |" % (
+    model, family, nproc, reported_ghz,
+    ("%.3f GHz measured (one busy core, BM_ClockProbe)" % measured_ghz if measured_ghz else "clock not measured") +
+    (", %.3f GHz a core with both busy" % measured_ghz_2 if measured_ghz_2 else "")))
 P.append("| vector ISA | %s |" % isa)
-P.append("| peak DP FLOP rate | %d cores x %.3f GHz x %d FLOP/cycle = %.1f GFLOP/s (clock as reported; a boost clock above it overstates the fractions below) |" % (nproc, ghz, fpc, peak / 1e9))
+P.append("| peak DP FLOP rate | %d cores x %.3f GHz x %d FLOP/cycle = %.1f GFLOP/s (the larger of the reported and the measured clock; with both cores busy the clock is at most the one-core measurement, so the fractions below are not overstated) |" % (nproc, ghz, fpc, peak / 1e9))
 P.append("| compiler | %s |" % compiler)
 P.append("| build | %s, flags `%s`; kernels: AVX-512 intrinsics chosen at run time (%s) |" %
          (btype, cflags, "used" if "avx512f" in flags else "not available: portable loop"))
@@ -152,6 +168,13 @@ def find(n, m):
             return r
 r40, f40, r80 = find(40, "relaxed"), find(40, "flat"), find(80, "relaxed")
 kern = bench("BM_BatchKernel")
+# The sqrt/div unit's bound on the batch kernel (segments/s, one core).
+_sq, _dv = bench("BM_SqrtDivProbe/0"), bench("BM_SqrtDivProbe/1")
+sd_bound = None
+if kern and _sq and _dv and "sqrt_per_segment" in kern and not _sq.get("error_occurred") and not _dv.get("error_occurred"):
+    n_sqrt, n_div = int(kern["sqrt_per_segment"]), int(kern["div_per_segment"])
+    cyc_sqrt, cyc_div = ghz * 1e9 / _sq["ops/s"], ghz * 1e9 / _dv["ops/s"]
+    sd_bound = 8.0 / (n_sqrt / _sq["ops/s"] + n_div / _dv["ops/s"])
 sv = bench("BM_StationVelocities/40")
 kfrac = sv["FLOP/s"] / peak if sv else float("nan")
 ratio = listed["fortran_s"] / listed["modern_s"]
@@ -225,7 +248,11 @@ P.append("| 50 x 120 flat, <= 5 s and <= 1 GiB | %.2f s, %.2f GiB (influence %.2
           ok(b50["wall_s"] <= 5 and b50["peak_rss_bytes"] <= 2**30)))
 P.append("| 80 x 80 relaxed, converged, <= 20 s | %.1f s, %d iterations, converged %s | %s |" %
          (r80["wall_s"], r80["iterations"], r80["converged"], ok(r80["wall_s"] <= 20 and r80["converged"])))
-P.append("| kernel >= 60%% of peak (station velocities 40 x 40, all cores) | %.0f%% | %s |" % (100 * kfrac, ok(kfrac >= 0.6)))
+P.append("| kernel >= 60%% of peak (station velocities 40 x 40, all cores) | %.0f%% of the peak at the measured clock%s | %s |" %
+         (100 * kfrac, (" (%.0f%% at the reported %.3f GHz); the sqrt/div unit allows at most %.0f%%" %
+                        (100 * sv["FLOP/s"] / (nproc * reported_ghz * fpc * 1e9), reported_ghz,
+                         100 * sd_bound * kern["flop_per_segment"] / (peak / nproc))) if sd_bound and sv else "",
+          ok(kfrac >= 0.6)))
 P.append("| LU >= 50%% of the provider kernel's peak (dgetrf, n = 6400) | %.1f GFLOP/s of %.1f (%s kernels, %d FLOP/cycle/core): %.0f%% | %s |" %
          (lu6["FLOP/s"] / 1e9 if lu6 else float("nan"), lu_peak / 1e9, core, lu_fpc, 100 * lu_frac, ok(lu_frac >= 0.5)))
 P.append("| wake-velocity phase exponent <= 1.3 (relaxed, per iteration, n = 10..80) | k = %.2f | %s |" %
@@ -256,19 +283,29 @@ P.append("")
 
 P.append("## Kernel throughput")
 P.append("")
-P.append("FLOP per segment evaluation: %d (kernels.hpp kBatchFlopsPerSegment; add, multiply, sqrt, division = 1, FMA = 2)." % 63)
+P.append("FLOP per segment evaluation: %d (kernels.hpp kBatchFlopsPerSegment; add, multiply, sqrt, division = 1, FMA = 2)." %
+         int(kern["flop_per_segment"]) if kern and "flop_per_segment" in kern else "FLOP per segment evaluation: ?")
+if sd_bound:
+    P.append("")
+    P.append("Square-root and division bound: the batch kernel takes %d square root%s and %d division%s per segment "
+             "(kBatchSqrtPerSegment, kBatchDivPerSegment), 8 segments per AVX-512 instruction, and one unit does both "
+             "(BM_SqrtDivProbe: %.2f cycles per 512-bit sqrt, %.2f per division, at the measured clock); so one core "
+             "evaluates at most %.3g segments/s, %.0f%% of its FMA peak at %d FLOP a segment." %
+             (n_sqrt, "" if n_sqrt == 1 else "s", n_div, "" if n_div == 1 else "s", cyc_sqrt, cyc_div, sd_bound,
+              100 * sd_bound * kern["flop_per_segment"] / (peak / nproc), int(kern["flop_per_segment"])))
 P.append("")
-P.append("| benchmark | time | segments/s | GFLOP/s | fraction of peak |")
-P.append("|---|---|---|---|---|")
+P.append("| benchmark | time | segments/s | GFLOP/s | fraction of peak | fraction of the sqrt/div bound |")
+P.append("|---|---|---|---|---|---|")
 for name, cores in (("BM_BatchKernel", 1), ("BM_LegacyKernel", 1), ("BM_StationVelocities/20", nproc),
                     ("BM_StationVelocities/40", nproc)):
     b = bench(name)
     if not b:
         continue
     fl = b.get("FLOP/s")
-    P.append("| %s (%d core%s) | %.3g %s | %.3g | %s | %s |" %
+    P.append("| %s (%d core%s) | %.3g %s | %.3g | %s | %s | %s |" %
              (name, cores, "s" if cores > 1 else "", b["real_time"], b["time_unit"], b["seg/s"],
-              "%.1f" % (fl / 1e9) if fl else "-", "%.0f%% (of %d-core peak)" % (100 * fl / peak, nproc) if fl else "-"))
+              "%.1f" % (fl / 1e9) if fl else "-", "%.0f%% (of %d-core peak)" % (100 * fl / peak, nproc) if fl else "-",
+              "%.0f%%" % (100 * b["seg/s"] / (cores * sd_bound)) if fl and sd_bound else "-"))
 P.append("")
 
 P.append("## Scaling: 70 deg delta, n x n, 2n wake nodes at 1/n, alpha 15 deg, h/b 0.3, reference")

@@ -2,10 +2,14 @@
 // (docs/performance.md). Counters: "seg/s" segment evaluations per second,
 // "FLOP/s" with kBatchFlopsPerSegment floating-point operations each.
 #include <benchmark/benchmark.h>
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 #include <stdlib.h>  // mkdtemp
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <random>
@@ -35,6 +39,72 @@ vlmfig::SegmentBatch random_batch(std::size_t n) {
   return b;
 }
 
+// The effective clock of one busy core: a chain of dependent integer adds,
+// one cycle of latency each on every x86-64 core, so adds per second are
+// cycles per second. The report takes the peak FLOP rate from the larger of
+// this and the clock the OS reports (a VM reports its nominal TSC rate, and
+// a boost clock above it would overstate every fraction of peak). With both
+// cores busy the clock is at most this, so the fractions stay conservative.
+void BM_ClockProbe(benchmark::State& state) {
+#if defined(__x86_64__)
+  constexpr int kInner = 1000, kAddsPerBlock = 64;
+  std::uint64_t x = 0;
+  for (auto _ : state) {
+    for (int i = 0; i < kInner; ++i) asm volatile(".rept 64\n\taddq $1, %0\n\t.endr" : "+r"(x));
+    benchmark::DoNotOptimize(x);
+  }
+  // Per thread: with ->Threads(2) each core's own rate, averaged.
+  state.counters["adds/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * kInner * kAddsPerBlock,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kAvgThreads);
+#else
+  for (auto _ : state) {
+  }
+  state.SkipWithError("clock probe needs x86-64");
+#endif
+}
+BENCHMARK(BM_ClockProbe)->Repetitions(3)->ReportAggregatesOnly(false);
+BENCHMARK(BM_ClockProbe)->Threads(2)->UseRealTime();
+
+#if defined(__x86_64__)
+// One core: the throughput of 512-bit square roots (arg 0) and divisions
+// (arg 1), 8 independent chains, in instructions per second. With the clock
+// of BM_ClockProbe it gives cycles per instruction, and so the bound that the
+// batch kernel's kBatchSqrtPerBlock and kBatchDivPerBlock put on segments/s.
+__attribute__((target("avx512f"))) void sqrt_div_chains(benchmark::State& state, bool div) {
+  __m512d a0 = _mm512_set1_pd(1.5), a1 = _mm512_set1_pd(1.6), a2 = _mm512_set1_pd(1.7), a3 = _mm512_set1_pd(1.8),
+          a4 = _mm512_set1_pd(1.9), a5 = _mm512_set1_pd(2.0), a6 = _mm512_set1_pd(2.1), a7 = _mm512_set1_pd(2.2);
+  const __m512d d = _mm512_set1_pd(1.0000001);
+  constexpr int kInner = 256;
+  const __mmask8 full = static_cast<__mmask8>(0xFF);
+  for (auto _ : state) {
+    for (int i = 0; i < kInner; ++i) {
+      if (div) {
+        a0 = _mm512_div_pd(a0, d); a1 = _mm512_div_pd(a1, d); a2 = _mm512_div_pd(a2, d); a3 = _mm512_div_pd(a3, d);
+        a4 = _mm512_div_pd(a4, d); a5 = _mm512_div_pd(a5, d); a6 = _mm512_div_pd(a6, d); a7 = _mm512_div_pd(a7, d);
+      } else {
+        a0 = _mm512_maskz_sqrt_pd(full, a0); a1 = _mm512_maskz_sqrt_pd(full, a1); a2 = _mm512_maskz_sqrt_pd(full, a2);
+        a3 = _mm512_maskz_sqrt_pd(full, a3); a4 = _mm512_maskz_sqrt_pd(full, a4); a5 = _mm512_maskz_sqrt_pd(full, a5);
+        a6 = _mm512_maskz_sqrt_pd(full, a6); a7 = _mm512_maskz_sqrt_pd(full, a7);
+      }
+      asm volatile("" : "+v"(a0), "+v"(a1), "+v"(a2), "+v"(a3), "+v"(a4), "+v"(a5), "+v"(a6), "+v"(a7));
+    }
+  }
+  state.counters["ops/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * kInner * 8, benchmark::Counter::kIsRate);
+}
+void BM_SqrtDivProbe(benchmark::State& state) {
+  if (!__builtin_cpu_supports("avx512f")) {
+    for (auto _ : state) {
+    }
+    state.SkipWithError("no AVX-512F");
+    return;
+  }
+  sqrt_div_chains(state, state.range(0) == 1);
+}
+BENCHMARK(BM_SqrtDivProbe)->Arg(0)->Arg(1);
+#endif
+
 // One core: the batch kernel over 4096 segments per point.
 void BM_BatchKernel(benchmark::State& state) {
   const auto b = random_batch(4096);
@@ -47,6 +117,10 @@ void BM_BatchKernel(benchmark::State& state) {
   const double segs = static_cast<double>(state.iterations()) * static_cast<double>(b.size());
   state.counters["seg/s"] = benchmark::Counter(segs, benchmark::Counter::kIsRate);
   state.counters["FLOP/s"] = benchmark::Counter(segs * vlmfig::kBatchFlopsPerSegment, benchmark::Counter::kIsRate);
+  // The kernel's operation counts, for the report's bounds (kernels.hpp).
+  state.counters["flop_per_segment"] = vlmfig::kBatchFlopsPerSegment;
+  state.counters["sqrt_per_segment"] = vlmfig::kBatchSqrtPerSegment;
+  state.counters["div_per_segment"] = vlmfig::kBatchDivPerSegment;
 }
 BENCHMARK(BM_BatchKernel);
 

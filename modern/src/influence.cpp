@@ -439,25 +439,25 @@ FastInfluence::FastInfluence(const Lattice& lat, const ImageSet& images, std::sp
   const std::size_t ntiles = (n + kPointTile - 1) / kPointTile;
   VLMFIG_PARALLEL_FOR(static_cast<double>(n) * (static_cast<double>(per_strip) * static_cast<double>(ns)) / static_cast<double>(ntiles))
   for (std::size_t t = 0; t < ntiles; ++t) {
-    std::vector<Vec3> suf_l(ncs + 1), suf_r(ncs + 1), each;
+    // Normal components only (the matrix entry is n_r . v): n_r . v of each
+    // segment from the kernel, then the image sums and the legs' suffix sums.
+    std::vector<double> suf_l(ncs + 1, 0.0), suf_r(ncs + 1, 0.0), each;
     auto imaged = [&](std::size_t at) {
-      Vec3 v{};
+      double v = 0.0;
       for (std::size_t q = 0; q < ni; ++q) v += each[at + q];
       return v;
     };
     for (std::size_t i = 0; i < static_cast<std::size_t>(ns); ++i)
     for (std::size_t r = t * kPointTile; r < std::min(n, (t + 1) * kPointTile); ++r) {
       const Vec3 p = lat.control[r];
-      const Vec3 nr = normals_[r];
-      batch_each(b, i * per_strip, (i + 1) * per_strip, p, cut_, each);
+      batch_each_normal(b, i * per_strip, (i + 1) * per_strip, p, normals_[r], cut_, each);
       for (std::size_t m = ncs; m-- > 0;) {
         suf_l[m] = suf_l[m + 1] + imaged((ncs + m) * ni);
         suf_r[m] = suf_r[m + 1] + imaged((2 * ncs + m) * ni);
       }
-      for (std::size_t k = 0; k < ncs; ++k) {
-        const Vec3 v = imaged(k * ni) + suf_l[k] - suf_r[k];
-        wing_(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(k + ncs * i)) = dot(nr, v);
-      }
+      for (std::size_t k = 0; k < ncs; ++k)
+        wing_(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(k + ncs * i)) =
+            imaged(k * ni) + suf_l[k] - suf_r[k];
     }
   }
 }

@@ -212,22 +212,22 @@ __attribute__((target("avx512f"))) Vec3 batch_kernel_avx512(
   return v;
 }
 
-__attribute__((target("avx512f"))) void each_kernel_avx512(
+__attribute__((target("avx512f"))) void each_normal_kernel_avx512(
     const double* __restrict ax, const double* __restrict ay, const double* __restrict az,
     const double* __restrict bx, const double* __restrict by, const double* __restrict bz,
-    const double* __restrict g, std::size_t n, double px, double py, double pz, double radius, double cross2,
-    bool relative, double* __restrict ox, double* __restrict oy, double* __restrict oz) noexcept {
+    const double* __restrict g, std::size_t n, double px, double py, double pz, double nx, double ny, double nz,
+    double radius, double cross2, bool relative, double* __restrict out) noexcept {
   const __m512d PX = _mm512_set1_pd(px), PY = _mm512_set1_pd(py), PZ = _mm512_set1_pd(pz);
   const __m512d RAD = _mm512_set1_pd(relative ? radius * radius : radius), CR2 = _mm512_set1_pd(cross2),
                 CO2 = _mm512_setzero_pd();
   const __m512d S = _mm512_set1_pd(0.25 / std::numbers::pi);
+  const __m512d NX = _mm512_set1_pd(nx), NY = _mm512_set1_pd(ny), NZ = _mm512_set1_pd(nz);
   for (std::size_t j = 0; j < n; j += 8) {
     const __mmask8 m = tail_mask(n - j);
     const Block b =
         block_avx512(ax + j, ay + j, az + j, bx + j, by + j, bz + j, g + j, m, PX, PY, PZ, RAD, CR2, CO2, relative);
-    _mm512_mask_storeu_pd(ox + j, m, _mm512_mul_pd(S, b.kx));
-    _mm512_mask_storeu_pd(oy + j, m, _mm512_mul_pd(S, b.ky));
-    _mm512_mask_storeu_pd(oz + j, m, _mm512_mul_pd(S, b.kz));
+    const __m512d vn = _mm512_fmadd_pd(NZ, b.kz, _mm512_fmadd_pd(NY, b.ky, _mm512_mul_pd(NX, b.kx)));
+    _mm512_mask_storeu_pd(out + j, m, _mm512_mul_pd(S, vn));
   }
 }
 #endif
@@ -272,26 +272,19 @@ Vec3 batch_velocity(const SegmentBatch& b, std::size_t begin, std::size_t end, V
   return {inv4pi * v.x, inv4pi * v.y, inv4pi * v.z};
 }
 
-void batch_each(const SegmentBatch& b, std::size_t begin, std::size_t end, Vec3 p, KernelCutoffs cut,
-                std::vector<Vec3>& out) {
+void batch_each_normal(const SegmentBatch& b, std::size_t begin, std::size_t end, Vec3 p, Vec3 n, KernelCutoffs cut,
+                       std::vector<double>& out) {
   out.resize(end > begin ? end - begin : 0);
   if (end <= begin) return;
-  const std::size_t n = end - begin;
-  const double cross2 = cut.cross * cut.cross;
 #ifdef VLMFIG_HAVE_AVX512_KERNEL
   if (simd_flag()) {
-    thread_local std::vector<double> ox, oy, oz;
-    ox.resize(n);
-    oy.resize(n);
-    oz.resize(n);
-    each_kernel_avx512(b.ax.data() + begin, b.ay.data() + begin, b.az.data() + begin, b.bx.data() + begin,
-                       b.by.data() + begin, b.bz.data() + begin, b.g.data() + begin, n, p.x, p.y, p.z, cut.radius,
-                       cross2, cut.relative, ox.data(), oy.data(), oz.data());
-    for (std::size_t j = 0; j < n; ++j) out[j] = {ox[j], oy[j], oz[j]};
+    each_normal_kernel_avx512(b.ax.data() + begin, b.ay.data() + begin, b.az.data() + begin, b.bx.data() + begin,
+                              b.by.data() + begin, b.bz.data() + begin, b.g.data() + begin, end - begin, p.x, p.y,
+                              p.z, n.x, n.y, n.z, cut.radius, cut.cross * cut.cross, cut.relative, out.data());
     return;
   }
 #endif
-  for (std::size_t j = 0; j < n; ++j) out[j] = batch_velocity(b, begin + j, begin + j + 1, p, cut);
+  for (std::size_t j = begin; j < end; ++j) out[j - begin] = dot(n, batch_velocity(b, j, j + 1, p, cut));
 }
 
 Vec3 semi_infinite_velocity_cored(Vec3 start, Vec3 dir, Vec3 p, KernelCutoffs cut, double core2) noexcept {

@@ -106,9 +106,12 @@ struct SegmentBatch {
 Vec3 batch_velocity(const SegmentBatch& b, std::size_t begin, std::size_t end, Vec3 p, KernelCutoffs cut,
                     double core2 = 0.0) noexcept;
 
-// Velocity of every segment [begin, end) separately (no core), g included.
-void batch_each(const SegmentBatch& b, std::size_t begin, std::size_t end, Vec3 p, KernelCutoffs cut,
-                std::vector<Vec3>& out);
+// The component along n of the velocity of every segment [begin, end)
+// separately (no core), g included: out[j - begin] = n . g_j v_j(p). The
+// influence matrix needs only normal components, so the projection is done
+// in the kernel's registers (no per-segment vector copied out).
+void batch_each_normal(const SegmentBatch& b, std::size_t begin, std::size_t end, Vec3 p, Vec3 n, KernelCutoffs cut,
+                       std::vector<double>& out);
 
 // Semi-infinite vortex with the same core treatment (see semi_infinite_velocity).
 Vec3 semi_infinite_velocity_cored(Vec3 start, Vec3 dir, Vec3 p, KernelCutoffs cut, double core2) noexcept;

@@ -70,7 +70,7 @@ BENCHMARK(BM_ClockProbe)->Threads(2)->UseRealTime();
 // One core: the throughput of 512-bit square roots (arg 0) and divisions
 // (arg 1), 8 independent chains, in instructions per second. With the clock
 // of BM_ClockProbe it gives cycles per instruction, and so the bound that the
-// batch kernel's kBatchSqrtPerBlock and kBatchDivPerBlock put on segments/s.
+// batch kernel's kBatchSqrtPerSegment and kBatchDivPerSegment put on segments/s.
 __attribute__((target("avx512f"))) void sqrt_div_chains(benchmark::State& state, bool div) {
   __m512d a0 = _mm512_set1_pd(1.5), a1 = _mm512_set1_pd(1.6), a2 = _mm512_set1_pd(1.7), a3 = _mm512_set1_pd(1.8),
           a4 = _mm512_set1_pd(1.9), a5 = _mm512_set1_pd(2.0), a6 = _mm512_set1_pd(2.1), a7 = _mm512_set1_pd(2.2);

@@ -183,6 +183,10 @@ __attribute__((target("avx512f"), always_inline)) inline Block block_avx512(
   return {_mm512_mul_pd(k, cx), _mm512_mul_pd(k, cy), _mm512_mul_pd(k, cz)};
 }
 
+// The radius threshold block_avx512 compares with: |r1| > radius (absolute)
+// or, relative, |r1|^2 > radius^2 |r0|^2 (so RAD holds radius^2 then).
+double radius_threshold(double radius, bool relative) noexcept { return relative ? radius * radius : radius; }
+
 __mmask8 tail_mask(std::size_t left) noexcept {
   return left >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << left) - 1u);
 }
@@ -193,7 +197,7 @@ __attribute__((target("avx512f"))) Vec3 batch_kernel_avx512(
     const double* __restrict g, std::size_t n, double px, double py, double pz, double radius, double cross2,
     double core2, bool relative) noexcept {
   const __m512d PX = _mm512_set1_pd(px), PY = _mm512_set1_pd(py), PZ = _mm512_set1_pd(pz);
-  const __m512d RAD = _mm512_set1_pd(relative ? radius * radius : radius), CR2 = _mm512_set1_pd(cross2),
+  const __m512d RAD = _mm512_set1_pd(radius_threshold(radius, relative)), CR2 = _mm512_set1_pd(cross2),
                 CO2 = _mm512_set1_pd(core2);
   __m512d sx = _mm512_setzero_pd(), sy = _mm512_setzero_pd(), sz = _mm512_setzero_pd();
   for (std::size_t j = 0; j < n; j += 8) {
@@ -218,7 +222,7 @@ __attribute__((target("avx512f"))) void each_normal_kernel_avx512(
     const double* __restrict g, std::size_t n, double px, double py, double pz, double nx, double ny, double nz,
     double radius, double cross2, bool relative, double* __restrict out) noexcept {
   const __m512d PX = _mm512_set1_pd(px), PY = _mm512_set1_pd(py), PZ = _mm512_set1_pd(pz);
-  const __m512d RAD = _mm512_set1_pd(relative ? radius * radius : radius), CR2 = _mm512_set1_pd(cross2),
+  const __m512d RAD = _mm512_set1_pd(radius_threshold(radius, relative)), CR2 = _mm512_set1_pd(cross2),
                 CO2 = _mm512_setzero_pd();
   const __m512d S = _mm512_set1_pd(0.25 / std::numbers::pi);
   const __m512d NX = _mm512_set1_pd(nx), NY = _mm512_set1_pd(ny), NZ = _mm512_set1_pd(nz);

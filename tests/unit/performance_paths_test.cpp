@@ -52,9 +52,17 @@ TEST(PerformancePaths, BatchKernelMatchesScalarKernel) {
   // the scalar kernel is the listing's formula (three divisions, |r0| rooted
   // for the relative cut-off), the batch kernel's is rearranged (one
   // division, squared comparison): both cut-off kinds, both bodies.
+  // Two points off segment 7's line, beside its end b at 1e-12 and 1e-7 of
+  // its length: the relative radius cut-off (1e-10 |r0|) drops the b term at
+  // the first and keeps it at the second, where that term dominates the sum.
   const Vec3 on_line = segs[3].a + 0.5 * (segs[3].b - segs[3].a);
+  const Vec3 r07 = segs[7].b - segs[7].a;
+  const Vec3 side = cross(r07, Vec3{0.0, 0.0, 1.0});  // perpendicular to segment 7
+  const Vec3 unit_side = (1.0 / std::sqrt(dot(side, side))) * side;
+  const Vec3 near_inside = segs[7].b + (1e-12 * std::sqrt(dot(r07, r07))) * unit_side;
+  const Vec3 near_outside = segs[7].b + (1e-7 * std::sqrt(dot(r07, r07))) * unit_side;
   for (const KernelCutoffs cut : {kWakeCutoffs, kRelativeCutoffs}) {
-    for (const Vec3 p : {Vec3{0.1, -0.2, 0.3}, on_line, segs[5].b}) {
+    for (const Vec3 p : {Vec3{0.1, -0.2, 0.3}, on_line, segs[5].b, near_inside, near_outside}) {
       for (bool simd : {false, true}) {
         set_simd_kernels(simd);
         Vec3 expected{};
@@ -100,11 +108,15 @@ TEST(PerformancePaths, MatrixAndStationVelocitiesMatchScalarPath) {
     const WakeClosure closure{true, {std::cos(alpha), 0.0, std::sin(alpha)}};
     std::vector<double> deltd(s.lattice.size(), 0.0);
     const Eigen::MatrixXd scalar = InfluenceAssembler(s.lattice, images).matrix(s.wake, deltd, 0.0, closure);
-    Eigen::MatrixXd fast;
-    FastInfluence(s.lattice, images, deltd, 0.0).matrix(s.wake, closure, fast);
-    ASSERT_EQ(fast.rows(), scalar.rows());
     const double scale = scalar.cwiseAbs().maxCoeff();
-    EXPECT_LE((fast - scalar).cwiseAbs().maxCoeff(), kRoundOff * scale);
+    for (bool simd : {true, false}) {  // both kernel bodies of the fast assembler
+      set_simd_kernels(simd);
+      Eigen::MatrixXd fast;
+      FastInfluence(s.lattice, images, deltd, 0.0).matrix(s.wake, closure, fast);
+      ASSERT_EQ(fast.rows(), scalar.rows());
+      EXPECT_LE((fast - scalar).cwiseAbs().maxCoeff(), kRoundOff * scale) << "simd " << simd;
+    }
+    set_simd_kernels(true);
 
     const StationVelocities vs = station_velocities(s.lattice, s.wake, images, s.gamma, true, closure);
     const StationVelocities vf = station_velocities_fast(s.lattice, s.wake, images, s.gamma, true, closure);

@@ -33,6 +33,12 @@ Lattice build_lattice(const PlanformGeometry& g, const LatticeOptions& opt) {
     lat.vortex_chord_fraction.push_back(a + 0.25 * (b - a));
     lat.control_chord_fraction.push_back(a + 0.75 * (b - a));
   }
+  // The same fractions on every strip.
+  for (int i = 1; i < ns; ++i)
+    for (int k = 0; k < nc; ++k) {
+      lat.vortex_chord_fraction.push_back(lat.vortex_chord_fraction[static_cast<std::size_t>(k)]);
+      lat.control_chord_fraction.push_back(lat.control_chord_fraction[static_cast<std::size_t>(k)]);
+    }
   const double pi = std::numbers::pi;
 
   auto chord_at = [&](double y, double& xlost) {

@@ -41,10 +41,9 @@ Loads compute_loads(const Lattice& lat, const PlanformGeometry& g, const Eigen::
   const bool near_field = m.potential_force_near_field && bound_velocity.size() == lat.size();
   const bool singularity = m.suction_from_leading_edge_singularity;
   if (singularity && (lat.strip_chord.size() != static_cast<std::size_t>(lat.nspan) ||
-                      lat.vortex_chord_fraction.size() != static_cast<std::size_t>(lat.nchord)))
+                      lat.vortex_chord_fraction.size() != lat.size() ||
+                      lat.control_chord_fraction.size() != lat.size()))
     throw std::invalid_argument("compute_loads: the lattice has no strip chords for the leading-edge singularity");
-  const double plate_g1 =
-      singularity ? flat_plate_first_vortex(lat.vortex_chord_fraction, lat.control_chord_fraction) : 0.0;
   // Free stream in body axes (x aft, z up), unit speed.
   const Vec3 vinf{ca, 0.0, sa};
   for (int j = 0; j < lat.nspan; ++j) {
@@ -82,12 +81,14 @@ Loads compute_loads(const Lattice& lat, const PlanformGeometry& g, const Eigen::
     // suction turned normal to the surface), before its sign.
     double cs = 0.0;
     double sign = 1.0;
+    double plate_g1 = 0.0;
     LeadingEdgeSingularity les;
     if (singularity) {
       // Streamwise strip, LE swept by (90 deg - XWEE): suction per unit span
       // normal to the LE s = c (pi/16) C^2 / cos^2(Lambda) in units of
       // rho V^2 (thin-aerofoil suction c_t = 2 pi A0^2 with the normal-plane
       // independence principle; loads.hpp).
+      plate_g1 = flat_plate_first_vortex(lat.vortex_fractions(j), lat.control_fractions(j));
       les = leading_edge_singularity(gamma(static_cast<Eigen::Index>(lat.index(0, j))), lat.strip_chord[jj], plate_g1);
       cs = kPi * lat.strip_chord[jj] / 16.0 * les.C * les.C / (std::sin(xwee) * std::sin(xwee));
       sign = les.C < 0.0 ? -1.0 : 1.0;

@@ -24,10 +24,11 @@ struct Lattice {
   std::vector<double> strip_y;      // YCP(1, J): strip centre
   std::vector<double> strip_chord;  // streamwise chord at the strip centre
   // Chordwise positions, as fractions of the local chord from the leading
-  // edge, of the bound vortices and control points (the same on every
-  // strip): the reference suction (loads.hpp) reads the leading-edge
+  // edge, of the bound vortices and control points, one per panel (flat
+  // index): a lattice built around hinge lines has other fractions on each
+  // strip. The reference suction (loads.hpp) reads the leading-edge
   // singularity from the first vortex relative to a 2-D flat plate on the
-  // same chordwise lattice.
+  // same chordwise lattice. Read them through the accessors below.
   std::vector<double> vortex_chord_fraction;
   std::vector<double> control_chord_fraction;
   std::vector<Vec3> control;        // XCP, YCP, ZCP
@@ -41,6 +42,13 @@ struct Lattice {
     return static_cast<std::size_t>(k) + static_cast<std::size_t>(nchord) * static_cast<std::size_t>(i);
   }
   std::size_t size() const noexcept { return control.size(); }
+  // Strip i's chordwise fractions, leading edge first (nchord entries).
+  std::span<const double> vortex_fractions(int i) const noexcept {
+    return {vortex_chord_fraction.data() + index(0, i), static_cast<std::size_t>(nchord)};
+  }
+  std::span<const double> control_fractions(int i) const noexcept {
+    return {control_chord_fraction.data() + index(0, i), static_cast<std::size_t>(nchord)};
+  }
 };
 
 // GEOM: undeflected planar lattice (uniform spacing reproduces the listing's

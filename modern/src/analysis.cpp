@@ -114,20 +114,12 @@ void check_point(const Case& c, const OperatingPoint& op) {
 // SLOPE, the flap rotation), in root chords.
 void build_geometry(const Case& c, const OperatingPoint& op, PointSolution& s) {
   const Model& m = c.model;
-  const double cr = c.planform.root_chord;
   s.planform = planform_of(c);
   const PlanformGeometry& g = s.planform;
   LatticeOptions lattice_options = c.lattice;
   lattice_options.glauert_midpoint_control = m.cosine_control_points_glauert;
-  s.lattice = build_lattice(g, lattice_options);
-  apply_surface(s.lattice, g, c.surface);  // ZWINGIN + SLOPE: camber and twist, before the flaps
-  std::vector<FlapInput> flaps;
-  for (std::size_t f = 0; f < c.flaps.size(); ++f) {
-    const Flap& fl = c.flaps[f];
-    flaps.push_back({fl.edge, fl.hinge[0][0] / cr, fl.hinge[0][1] / cr, fl.hinge[1][0] / cr, fl.hinge[1][1] / cr,
-                     (kPi / 180.0) * op.flap_deflections_deg[f]});
-  }
-  deflect_flaps(s.lattice, g, flaps, m);
+  const std::vector<FlapInput> flaps = flap_inputs(c, op.flap_deflections_deg);
+  s.lattice = make_lattice(g, lattice_options, c.surface, flaps, m);
 }
 
 // The ground's image system at h/b (none in free air). Every point of the
@@ -147,6 +139,7 @@ ImageSet ground_images(const OperatingPoint& op, const PlanformGeometry& g, cons
   }
   for (const Vec3& q : lat.te_left) need(q);
   for (const Vec3& q : lat.te_right) need(q);
+  for (const Vec3& q : lat.clearance) need(q);  // a linear-model flap where it really is
   need({1.0 + g.trailing_edge_extra(g.semi_span), g.semi_span, 0.0});  // tip trailing edge
   if (!(*op.height_over_span * g.span > h_min)) {
     std::ostringstream msg;
@@ -205,13 +198,26 @@ class PointPipeline {
         // Model::kernel_cutoffs_relative (Q23): scale-free kernel cut-offs.
         influence_cut_(c.model.kernel_cutoffs_relative ? kRelativeCutoffs : kInfluenceCutoffs),
         wake_cut_(c.model.kernel_cutoffs_relative ? kRelativeCutoffs : kWakeCutoffs) {
-    const double wakdel = wake_node_spacing(c) / c.planform.root_chord;
+    double wakdel = wake_node_spacing(c) / c.planform.root_chord;
+    // The reference wake node spacing follows the geometry: near the ground
+    // at most half the lowest trailing-edge height above it (a deflected
+    // flap's edge included), so that a traced step cannot reach the ground
+    // (the safeguard would hold the node and the wake could not converge).
+    if (c.model.variant == Variant::reference && !c.wake.node_spacing && images_.ground) {
+      double lowest = std::numeric_limits<double>::infinity();
+      for (const auto* side : {&lat_.te_left, &lat_.te_right})
+        for (const Vec3& q : *side) lowest = std::min(lowest, height_above_ground(q, *images_.ground));
+      if (lowest > 0.0 && std::isfinite(lowest)) wakdel = std::min(wakdel, 0.5 * lowest);
+    }
     s_.wake = make_flat_wake(lat_, c.wake.nodes, wakdel, m_.flat_wake_along_freestream ? std::tan(alpha_) : 0.0);
     // CNDNS2: DELTS = atan(DZDX); DELTD is zero for the first assembly (legacy).
     slopes_.resize(lat_.size());
     for (std::size_t i = 0; i < lat_.size(); ++i) slopes_[i] = std::atan(lat_.dzdx[i]);
     deltd_ = m_.first_pass_deflected_normals ? slopes_ : std::vector<double>(lat_.size(), 0.0);
-    rhs_ = right_hand_side(slopes_, alpha_, di_);
+    // A fitted lattice with deflected flaps carries its normals (with the
+    // spanwise part a swept hinge gives them): b = -V_inf . n, which is
+    // sin(alpha - DELTS) cos(DI) for the listing's normal.
+    rhs_ = lat_.normal.empty() ? right_hand_side(slopes_, alpha_, di_) : normal_rhs(alpha_);
     // Reference tracing (Model::wake_traced_node_to_node): arc-length steps,
     // ground safeguard, full steps (TraceOptions::relaxation = 1).
     trace_.arc_length = m_.wake_traced_node_to_node;
@@ -332,6 +338,13 @@ class PointPipeline {
     return m_.suction_from_near_field_thrust || m_.potential_force_near_field;
   }
 
+  Eigen::VectorXd normal_rhs(double alpha) const {
+    Eigen::VectorXd b(static_cast<Eigen::Index>(lat_.size()));
+    for (std::size_t i = 0; i < lat_.size(); ++i)
+      b(static_cast<Eigen::Index>(i)) = -(std::cos(alpha) * lat_.normal[i].x + std::sin(alpha) * lat_.normal[i].z);
+    return b;
+  }
+
   NearField near_field_velocities(const Wake& solved_wake) {
     NearField nf;
     for (std::size_t q = 0; q < lat_.size(); ++q) {
@@ -348,7 +361,9 @@ class PointPipeline {
   UnitSolution unit_alpha_solution(const WakePass& w, const NearField& nf) {
     Eigen::VectorXd drhs(rhs_.size());
     for (std::size_t i = 0; i < slopes_.size(); ++i)
-      drhs(static_cast<Eigen::Index>(i)) = std::cos(alpha_ - slopes_[i]) * std::cos(di_);
+      drhs(static_cast<Eigen::Index>(i)) =
+          lat_.normal.empty() ? std::cos(alpha_ - slopes_[i]) * std::cos(di_)
+                              : std::sin(alpha_) * lat_.normal[i].x - std::cos(alpha_) * lat_.normal[i].z;
     UnitSolution unit;
     SolveStatus us;
     if (fast_ && !cached_) {

@@ -32,18 +32,38 @@ constexpr double kParallelWork = 2.0e5;
 constexpr std::size_t kPointTile = 32;
 constexpr std::size_t kSegmentChunk = 2048;
 
-// Wing part of a trailing line: nodes left/right(0..nc-1, i) then the TE point.
-std::vector<Vec3> wing_line(const Lattice& lat, int i, bool left) {
-  std::vector<Vec3> n;
-  for (int k = 0; k < lat.nchord; ++k) n.push_back(left ? lat.left[lat.index(k, i)] : lat.right[lat.index(k, i)]);
-  n.push_back(left ? lat.te_left[static_cast<std::size_t>(i)] : lat.te_right[static_cast<std::size_t>(i)]);
-  return n;
-}
+// One straight piece of a strip's trailing line on the wing, in left-leg
+// orientation (from its downstream end A = QX to its upstream end B = QU,
+// as BIOTVEC builds the left legs; a right leg is the same piece reversed,
+// velocity negated), carrying sum_{K<=m} Gamma(K, i). The line runs
+// through the bound-vortex ends left/right(0..nc-1, i) to the TE point; on
+// a fitted lattice it also bends through the leading corners of a panel
+// whose leading edge is a hinge line (Lattice::knee), so that each piece
+// lies on one facet of the deflected surface. Without knees piece m is the
+// listing's leg m.
+struct LegPiece {
+  Segment seg;
+  std::size_t m;
+};
 
-// Segment m of a polyline in "left-leg" orientation: from node m+1
-// (downstream, A = QX) to node m (upstream, B = QU), as BIOTVEC builds the
-// left legs. A right leg is the same segment reversed (velocity negated).
-Segment leg(const std::vector<Vec3>& nodes, std::size_t m) { return {nodes[m + 1], nodes[m]}; }
+std::vector<LegPiece> wing_line(const Lattice& lat, int i, bool left) {
+  const std::size_t ii = static_cast<std::size_t>(i);
+  std::vector<Vec3> nodes;
+  std::vector<std::size_t> carry;  // m of the piece that starts at the node
+  for (int k = 0; k < lat.nchord; ++k) {
+    const std::size_t id = lat.index(k, i);
+    if (k > 0 && !lat.knee.empty() && lat.knee[id]) {
+      nodes.push_back(left ? lat.corner_left[id] : lat.corner_right[id]);
+      carry.push_back(static_cast<std::size_t>(k - 1));
+    }
+    nodes.push_back(left ? lat.left[id] : lat.right[id]);
+    carry.push_back(static_cast<std::size_t>(k));
+  }
+  nodes.push_back(left ? lat.te_left[ii] : lat.te_right[ii]);
+  std::vector<LegPiece> out;
+  for (std::size_t j = 0; j + 1 < nodes.size(); ++j) out.push_back({{nodes[j + 1], nodes[j]}, carry[j]});
+  return out;
+}
 
 // Semi-infinite closure after `last`, left-leg orientation (from infinity to
 // `last`), with images.
@@ -86,18 +106,18 @@ Vec3 wake_line_velocity(const WakeLine& line, Vec3 p, const ImageSet& images, co
 // strip i carries sum_{K<=m} Gamma(K, i), the wake part sum_K Gamma(K, i).
 // Accumulates into v in that order (the legacy variant's round-off).
 template <class Gamma>
-void add_legs_velocity(Vec3& v, const std::vector<std::vector<Vec3>>& lines_l,
-                       const std::vector<std::vector<Vec3>>& lines_r, const Wake& wake, int ns, int nc,
+void add_legs_velocity(Vec3& v, const std::vector<std::vector<LegPiece>>& lines_l,
+                       const std::vector<std::vector<LegPiece>>& lines_r, const Wake& wake, int ns,
                        const Gamma& g, Vec3 p, const ImageSet& images, const WakeClosure& closure) {
   for (int i = 0; i < ns; ++i) {
     const auto& ll = lines_l[static_cast<std::size_t>(i)];
     const auto& lr = lines_r[static_cast<std::size_t>(i)];
     double cum = 0.0;
-    for (int m = 0; m < nc; ++m) {
-      cum += g(m, i);
-      const std::size_t mm = static_cast<std::size_t>(m);
-      v += cum * imaged_segment_velocity(leg(ll, mm), p, images, kWakeCutoffs);
-      v -= cum * imaged_segment_velocity(leg(lr, mm), p, images, kWakeCutoffs);
+    std::size_t done = 0;  // cum holds sum_{K < done}
+    for (std::size_t j = 0; j < ll.size(); ++j) {
+      for (; done <= ll[j].m; ++done) cum += g(static_cast<int>(done), i);
+      v += cum * imaged_segment_velocity(ll[j].seg, p, images, kWakeCutoffs);
+      v -= cum * imaged_segment_velocity(lr[j].seg, p, images, kWakeCutoffs);
     }
     const std::size_t ii = static_cast<std::size_t>(i);
     v += cum * wake_line_velocity(wake.left[ii], p, images, closure, kWakeCutoffs);
@@ -116,7 +136,7 @@ InfluenceAssembler::InfluenceAssembler(const Lattice& lat, const ImageSet& image
   const std::size_t n = lat.size();
   const int nc = lat.nchord;
   wing_.assign(n * n, Vec3{});
-  std::vector<std::vector<Vec3>> lines_l, lines_r;
+  std::vector<std::vector<LegPiece>> lines_l, lines_r;
   for (int i = 0; i < lat.nspan; ++i) {
     lines_l.push_back(wing_line(lat, i, true));
     lines_r.push_back(wing_line(lat, i, false));
@@ -124,16 +144,32 @@ InfluenceAssembler::InfluenceAssembler(const Lattice& lat, const ImageSet& image
   VLMFIG_PARALLEL_FOR(static_cast<double>(n) * (static_cast<double>(3 * lat.size() * images_.count())))
   for (std::size_t r = 0; r < n; ++r) {
     std::vector<Vec3> suffix_l(static_cast<std::size_t>(nc) + 1), suffix_r(static_cast<std::size_t>(nc) + 1);
+    std::vector<Vec3> bin_l(static_cast<std::size_t>(nc)), bin_r(static_cast<std::size_t>(nc));
     const Vec3 p = lat.control[r];
     for (int i = 0; i < lat.nspan; ++i) {
       const auto& ll = lines_l[static_cast<std::size_t>(i)];
       const auto& lr = lines_r[static_cast<std::size_t>(i)];
+      // Pieces of one m summed in line order (one piece each without knees).
+      std::size_t last = static_cast<std::size_t>(nc);
+      for (std::size_t j = 0; j < ll.size(); ++j) {
+        const Vec3 vl = imaged_segment_velocity(ll[j].seg, p, images_, kInfluenceCutoffs);
+        const Vec3 vr = imaged_segment_velocity(lr[j].seg, p, images_, kInfluenceCutoffs);
+        const std::size_t mm = ll[j].m;
+        if (mm != last) {
+          bin_l[mm] = vl;
+          bin_r[mm] = vr;
+        } else {
+          bin_l[mm] += vl;
+          bin_r[mm] += vr;
+        }
+        last = mm;
+      }
       suffix_l[static_cast<std::size_t>(nc)] = {};
       suffix_r[static_cast<std::size_t>(nc)] = {};
       for (int m = nc - 1; m >= 0; --m) {
         const std::size_t mm = static_cast<std::size_t>(m);
-        suffix_l[mm] = suffix_l[mm + 1] + imaged_segment_velocity(leg(ll, mm), p, images_, kInfluenceCutoffs);
-        suffix_r[mm] = suffix_r[mm + 1] + imaged_segment_velocity(leg(lr, mm), p, images_, kInfluenceCutoffs);
+        suffix_l[mm] = suffix_l[mm + 1] + bin_l[mm];
+        suffix_r[mm] = suffix_r[mm + 1] + bin_r[mm];
       }
       for (int k = 0; k < nc; ++k) {
         const std::size_t c = lat.index(k, i);
@@ -160,7 +196,7 @@ Eigen::MatrixXd InfluenceAssembler::matrix(const Wake& wake, std::span<const dou
       wl[ii] = wake_line_velocity(wake.left[ii], p, images_, closure, kInfluenceCutoffs);
       wr[ii] = wake_line_velocity(wake.right[ii], p, images_, closure, kInfluenceCutoffs);
     }
-    const Vec3 nr = normal(deltd[r], dihedral_rad);
+    const Vec3 nr = lat.normal.empty() ? normal(deltd[r], dihedral_rad) : lat.normal[r];
     for (std::size_t c = 0; c < n; ++c) {
       const std::size_t ii = c / static_cast<std::size_t>(lat.nchord);
       const Vec3 v = wing_[r + n * c] + wl[ii] - wr[ii];
@@ -194,7 +230,7 @@ StationVelocities station_velocities(const Lattice& lat, const Wake& wake, const
   // Circulation carried by each leg segment: on-wing segment m of strip i
   // carries sum_{K<=m} Gamma(K,i); the wake part carries sum_K Gamma(K,i).
   auto g = [&](int k, int i) { return gamma(static_cast<Eigen::Index>(lat.index(k, i))); };
-  std::vector<std::vector<Vec3>> lines_l, lines_r;
+  std::vector<std::vector<LegPiece>> lines_l, lines_r;
   for (int i = 0; i < ns; ++i) {
     lines_l.push_back(wing_line(lat, i, true));
     lines_r.push_back(wing_line(lat, i, false));
@@ -219,7 +255,7 @@ StationVelocities station_velocities(const Lattice& lat, const Wake& wake, const
           v += g(k, i) * imaged_segment_velocity({lat.left[c], lat.right[c]}, p, images, kWakeCutoffs);
         }
       // Legs.
-      add_legs_velocity(v, lines_l, lines_r, wake, ns, nc, g, p, images, closure);
+      add_legs_velocity(v, lines_l, lines_r, wake, ns, g, p, images, closure);
       out[j][l] = v;
     }
   }
@@ -232,7 +268,7 @@ std::vector<Vec3> induced_velocities(const Lattice& lat, const Wake& wake, const
   const int ns = lat.nspan;
   const int nc = lat.nchord;
   auto g = [&](int k, int i) { return gamma(static_cast<Eigen::Index>(lat.index(k, i))); };
-  std::vector<std::vector<Vec3>> lines_l, lines_r;
+  std::vector<std::vector<LegPiece>> lines_l, lines_r;
   for (int i = 0; i < ns; ++i) {
     lines_l.push_back(wing_line(lat, i, true));
     lines_r.push_back(wing_line(lat, i, false));
@@ -250,7 +286,7 @@ std::vector<Vec3> induced_velocities(const Lattice& lat, const Wake& wake, const
         v += g(k, i) * imaged_segment_velocity({lat.left[c], lat.right[c]}, p, images, kWakeCutoffs);
       }
     }
-    add_legs_velocity(v, lines_l, lines_r, wake, ns, nc, g, p, images, closure);
+    add_legs_velocity(v, lines_l, lines_r, wake, ns, g, p, images, closure);
     out[q] = v;
   }
   return out;
@@ -293,6 +329,18 @@ bool same_points(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
   return true;
 }
 
+bool same_pieces(const std::vector<LegPiece>& a, const std::vector<LegPiece>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Segment& s = a[i].seg;
+    const Segment& t = b[i].seg;
+    if (a[i].m != b[i].m || s.a.x != t.a.x || s.a.y != t.a.y || s.a.z != t.a.z || s.b.x != t.b.x ||
+        s.b.y != t.b.y || s.b.z != t.b.z)
+      return false;
+  }
+  return true;
+}
+
 bool same_wake_line(const WakeLine& a, const WakeLine& b) {
   return a.te.x == b.te.x && a.te.y == b.te.y && a.te.z == b.te.z && same_points(a.nodes, b.nodes);
 }
@@ -300,18 +348,18 @@ bool same_wake_line(const WakeLine& a, const WakeLine& b) {
 // Distinct trailing lines: line u has its wing polyline, wake line, and the
 // strips (with sign +1 left line, -1 right line) whose legs it carries.
 struct TrailingLine {
-  const std::vector<Vec3>* wing = nullptr;
+  const std::vector<LegPiece>* wing = nullptr;
   const WakeLine* wake = nullptr;
   std::vector<std::pair<int, double>> carriers;
 };
 
-std::vector<TrailingLine> trailing_lines(const std::vector<std::vector<Vec3>>& lines_l,
-                                         const std::vector<std::vector<Vec3>>& lines_r, const Wake& wake) {
+std::vector<TrailingLine> trailing_lines(const std::vector<std::vector<LegPiece>>& lines_l,
+                                         const std::vector<std::vector<LegPiece>>& lines_r, const Wake& wake) {
   const std::size_t ns = lines_l.size();
   std::vector<TrailingLine> out;
   for (std::size_t i = 0; i < ns; ++i) out.push_back({&lines_l[i], &wake.left[i], {{static_cast<int>(i), 1.0}}});
   for (std::size_t i = 0; i < ns; ++i) {
-    if (i + 1 < ns && same_points(lines_r[i], lines_l[i + 1]) && same_wake_line(wake.right[i], wake.left[i + 1])) {
+    if (i + 1 < ns && same_pieces(lines_r[i], lines_l[i + 1]) && same_wake_line(wake.right[i], wake.left[i + 1])) {
       out[i + 1].carriers.insert(out[i + 1].carriers.begin(), {static_cast<int>(i), -1.0});
     } else {
       out.push_back({&lines_r[i], &wake.right[i], {{static_cast<int>(i), -1.0}}});
@@ -320,8 +368,8 @@ std::vector<TrailingLine> trailing_lines(const std::vector<std::vector<Vec3>>& l
   return out;
 }
 
-std::vector<std::vector<Vec3>> wing_lines(const Lattice& lat, bool left) {
-  std::vector<std::vector<Vec3>> l;
+std::vector<std::vector<LegPiece>> wing_lines(const Lattice& lat, bool left) {
+  std::vector<std::vector<LegPiece>> l;
   for (int i = 0; i < lat.nspan; ++i) l.push_back(wing_line(lat, i, left));
   return l;
 }
@@ -355,7 +403,7 @@ VortexSystem make_vortex_system(const Lattice& lat, const Wake& wake, const Imag
       for (const auto& [i, sign] : t.carriers) s += sign * cum[static_cast<std::size_t>(i)][m];
       return s;
     };
-    for (std::size_t m = 0; m < static_cast<std::size_t>(nc); ++m) push_imaged(sys.segments, leg(*t.wing, m), strength(m), images);
+    for (const LegPiece& piece : *t.wing) push_imaged(sys.segments, piece.seg, strength(piece.m), images);
     const double total = strength(static_cast<std::size_t>(nc) - 1);
     Vec3 up = t.wake->te;
     for (const Vec3& down : t.wake->nodes) {
@@ -419,29 +467,34 @@ FastInfluence::FastInfluence(const Lattice& lat, const ImageSet& images, std::sp
   const std::size_t n = lat.size();
   const int nc = lat.nchord, ns = lat.nspan;
   const std::size_t ni = images.count();
-  for (std::size_t r = 0; r < n; ++r) normals_.push_back(normal(deltd[r], dihedral_rad));
-  // Strip i: [bound k][left leg m][right leg m], each with its images.
+  for (std::size_t r = 0; r < n; ++r)
+    normals_.push_back(lat.normal.empty() ? normal(deltd[r], dihedral_rad) : lat.normal[r]);
+  // Strip i: [bound k][left pieces][right pieces], each with its images
+  // (one piece per m without knees; Lattice::knee).
   SegmentBatch b;
   const auto lines_l = wing_lines(lat, true), lines_r = wing_lines(lat, false);
+  std::vector<std::size_t> strip_begin;
   for (int i = 0; i < ns; ++i) {
     const std::size_t ii = static_cast<std::size_t>(i);
+    strip_begin.push_back(b.size());
     for (int k = 0; k < nc; ++k) {
       const std::size_t c = lat.index(k, i);
       push_imaged(b, {lat.left[c], lat.right[c]}, 1.0, images);
     }
-    for (std::size_t m = 0; m < static_cast<std::size_t>(nc); ++m) push_imaged(b, leg(lines_l[ii], m), 1.0, images);
-    for (std::size_t m = 0; m < static_cast<std::size_t>(nc); ++m) push_imaged(b, leg(lines_r[ii], m), 1.0, images);
+    for (const LegPiece& piece : lines_l[ii]) push_imaged(b, piece.seg, 1.0, images);
+    for (const LegPiece& piece : lines_r[ii]) push_imaged(b, piece.seg, 1.0, images);
   }
+  strip_begin.push_back(b.size());
   detail::resize_on_huge_pages(wing_, static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
   const std::size_t ncs = static_cast<std::size_t>(nc);
-  const std::size_t per_strip = 3 * ncs * ni;
+  const std::size_t per_strip = (strip_begin.back() - strip_begin.front()) / static_cast<std::size_t>(ns);
   // Tiles of control points: a strip's segments stay in cache for a tile.
   const std::size_t ntiles = (n + kPointTile - 1) / kPointTile;
   VLMFIG_PARALLEL_FOR(static_cast<double>(n) * (static_cast<double>(per_strip) * static_cast<double>(ns)) / static_cast<double>(ntiles))
   for (std::size_t t = 0; t < ntiles; ++t) {
     // Normal components only (the matrix entry is n_r . v): n_r . v of each
     // segment from the kernel, then the image sums and the legs' suffix sums.
-    std::vector<double> suf_l(ncs + 1, 0.0), suf_r(ncs + 1, 0.0), each;
+    std::vector<double> suf_l(ncs + 1, 0.0), suf_r(ncs + 1, 0.0), bin_l(ncs), bin_r(ncs), each;
     auto imaged = [&](std::size_t at) {
       double v = 0.0;
       for (std::size_t q = 0; q < ni; ++q) v += each[at + q];
@@ -450,10 +503,25 @@ FastInfluence::FastInfluence(const Lattice& lat, const ImageSet& images, std::sp
     for (std::size_t i = 0; i < static_cast<std::size_t>(ns); ++i)
     for (std::size_t r = t * kPointTile; r < std::min(n, (t + 1) * kPointTile); ++r) {
       const Vec3 p = lat.control[r];
-      batch_each_normal(b, i * per_strip, (i + 1) * per_strip, p, normals_[r], cut_, each);
+      const auto& pl = lines_l[i];
+      const std::size_t np = pl.size();
+      batch_each_normal(b, strip_begin[i], strip_begin[i + 1], p, normals_[r], cut_, each);
+      std::size_t last = ncs;
+      for (std::size_t j = 0; j < np; ++j) {
+        const std::size_t mm = pl[j].m;
+        const double vl = imaged((ncs + j) * ni), vr = imaged((ncs + np + j) * ni);
+        if (mm != last) {
+          bin_l[mm] = vl;
+          bin_r[mm] = vr;
+        } else {
+          bin_l[mm] += vl;
+          bin_r[mm] += vr;
+        }
+        last = mm;
+      }
       for (std::size_t m = ncs; m-- > 0;) {
-        suf_l[m] = suf_l[m + 1] + imaged((ncs + m) * ni);
-        suf_r[m] = suf_r[m + 1] + imaged((2 * ncs + m) * ni);
+        suf_l[m] = suf_l[m + 1] + bin_l[m];
+        suf_r[m] = suf_r[m + 1] + bin_r[m];
       }
       for (std::size_t k = 0; k < ncs; ++k)
         wing_(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(k + ncs * i)) =

@@ -1,6 +1,8 @@
 // lattice.cpp - GEOM points and FLAPLE/FLAPTE deflections.
 #include "vlmfig/lattice.hpp"
 
+#include "vlmfig/surface.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -373,6 +375,47 @@ void deflect_flaps(Lattice& lat, const PlanformGeometry& g, std::span<const Flap
       }
     }
   }
+}
+
+std::vector<FlapInput> flap_inputs(const Case& c, std::span<const double> deflections_deg) {
+  const double cr = c.planform.root_chord;
+  std::vector<FlapInput> flaps;
+  for (std::size_t f = 0; f < c.flaps.size(); ++f) {
+    const Flap& fl = c.flaps[f];
+    flaps.push_back({fl.edge, fl.hinge[0][0] / cr, fl.hinge[0][1] / cr, fl.hinge[1][0] / cr, fl.hinge[1][1] / cr,
+                     f < deflections_deg.size() ? (std::numbers::pi / 180.0) * deflections_deg[f] : 0.0});
+  }
+  return flaps;
+}
+
+Lattice make_lattice(const PlanformGeometry& g, const LatticeOptions& opt, const SurfaceShape& surface,
+                     std::span<const FlapInput> flaps, const Model& m) {
+  if (!m.flaps_in_lattice) {
+    Lattice lat = build_lattice(g, opt);
+    apply_surface(lat, g, surface);  // ZWINGIN + SLOPE: camber and twist, before the flaps
+    deflect_flaps(lat, g, flaps, m);
+    return lat;
+  }
+  Lattice lat = build_fitted_lattice(g, opt, flaps);
+  apply_surface(lat, g, surface);
+  bool deflected = false;
+  for (const FlapInput& f : flaps) deflected = deflected || f.deflection_rad != 0.0;
+  if (deflected) {
+    if (!m.flap_rotation_exact) {
+      // The flap's real position, for the ground-clearance check.
+      Lattice real = lat;
+      deflect_fitted_flaps(real, g, flaps, true, m.dihedral_in_geometry);
+      for (std::size_t n = 0; n < real.size(); ++n)
+        if (real.panel_flap[n] >= 0) lat.clearance.push_back(real.control[n]);
+      for (const auto* side : {&real.te_left, &real.te_right}) lat.clearance.insert(lat.clearance.end(), side->begin(), side->end());
+    }
+    deflect_fitted_flaps(lat, g, flaps, m.flap_rotation_exact, m.dihedral_in_geometry);
+  } else if (m.dihedral_in_geometry) {
+    apply_dihedral(lat, g);
+    for (auto* v : {&lat.corner_left, &lat.corner_right})
+      for (Vec3& p : *v) p.z += std::fabs(p.y) * std::tan(g.dihedral_rad);
+  }
+  return lat;
 }
 
 }  // namespace vlmfig

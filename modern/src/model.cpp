@@ -71,6 +71,10 @@ constexpr std::array kSwitches{
                 "cosine lattice: control points at the strips' Glauert-angle midpoints (before: y-midpoints, "
                 "O(1) of a strip off near the tip)",
                 true},
+    ModelSwitch{"flaps_in_lattice", &Model::flaps_in_lattice,
+                "the lattice is built around the flaps: a strip edge at every side edge, a chordwise lattice line on "
+                "every hinge (legacy: flapped points found by region tests on the listing's lattice)",
+                true},
     ModelSwitch{"suction_from_leading_edge_singularity", &Model::suction_from_leading_edge_singularity,
                 "suction from the leading-edge singularity, read from the first chordwise vortex of each strip "
                 "(legacy: the strip's whole chordwise force)",
@@ -84,6 +88,12 @@ Model model_preset(Variant v) noexcept {
   if (v == Variant::reference) {
     for (const auto& s : kSwitches)
       if (s.implemented_when_true) m.*(s.member) = true;
+    // The reference deflects its flaps by the linear model (normals
+    // rotated, geometry in place, AVL's) on the lattice built around them:
+    // it converges on every flap the tests check; the exact rotation does
+    // for full-span flaps, but a part-span flap's sealed side edges cost it
+    // about half an edge strip (docs/variants.md, issue 22).
+    m.flap_rotation_exact = false;
   }
   return m;
 }

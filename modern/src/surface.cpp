@@ -64,6 +64,8 @@ void apply_surface(Lattice& lat, const PlanformGeometry& g, const SurfaceShape& 
   }
   for (auto& p : lat.te_left) shift(p, nullptr);
   for (auto& p : lat.te_right) shift(p, nullptr);
+  for (auto& p : lat.corner_left) shift(p, nullptr);
+  for (auto& p : lat.corner_right) shift(p, nullptr);
 }
 
 std::vector<std::pair<std::string, std::string>> surface_issues(const SurfaceShape& s) {

@@ -71,8 +71,8 @@ std::string variant_effect_table() {
   for (const ModelSwitch& s : model_switches()) {
     if (!s.implemented_when_true) continue;
     Model m = ref;
-    m.*(s.member) = false;
-    t += "| reference, `" + std::string(s.key) + " = false` |" + cells(m) + "\n";
+    m.*(s.member) = !(ref.*(s.member));
+    t += "| reference, `" + std::string(s.key) + (m.*(s.member) ? " = true` |" : " = false` |") + cells(m) + "\n";
   }
   t += "| **legacy** (1990 program) |" + cells(model_preset(Variant::legacy)) + "\n";
   return t;

@@ -353,7 +353,8 @@ TEST(CliSweep, ProgressOnRequestOnly) {
 // wake.residual_deg (printed with %.3g) and "converged" marks the last pass
 // exactly when wake.converged. Point 0 (free air) converges in 6 passes in
 // the reference variant; point 1 (h/b 0.1) needs more and stops unconverged
-// at the cap max_iterations = 6.
+// at the cap max_iterations = 6 (with the 0.1 root-chord node spacing the
+// reference used before its spacing followed the trailing edge's height).
 TEST(CliSweep, ProgressPrintsTheResidualOfEveryWakePass) {
   const fs::path d = fresh_dir("progress_wake");
   const fs::path c = write(d / "case.toml", R"(
@@ -366,6 +367,7 @@ spanwise = 4
 [wake]
 model = "relaxed"
 max_iterations = 6
+node_spacing = 0.1
 [flight]
 alpha_deg = 10.0
 height_over_span = ["free", 0.1]

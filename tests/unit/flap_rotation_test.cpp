@@ -171,9 +171,11 @@ TEST(FlapRotation, MeasuredEffectOnTheListedCaseAndTheFlapExample) {
       "[planform]\nleading_edge_sweep_deg = 70.0\ndihedral_deg = -0.1\n[flight]\nalpha_deg = 24.0\n"
       "height_over_span = 0.1\n[reference]\nchord = 1.0\n";
   const std::string flap = "[[flaps]]\nedge = \"trailing\"\nhinge = [[0.88, 0.0], [0.88, 0.3203]]\ndeflection_deg = 8.5\n";
-  const Loads clean = run(listed);
-  const Loads ex = run(listed + flap);
-  const Loads lg = run(listed + flap + "[model]\nflap_rotation_exact = false\n");
+  // On the listing's lattice (Q16 is a switch of its per-point scheme).
+  const std::string listing = "[model]\nflaps_in_lattice = false\n";
+  const Loads clean = run(listed + listing);
+  const Loads ex = run(listed + flap + listing + "flap_rotation_exact = true\n");
+  const Loads lg = run(listed + flap + listing + "flap_rotation_exact = false\n");
   std::printf("listed: CL %.5f -> %.5f (exact), CM %.5f -> %.5f; flap increment dCL %.5f\n", lg.CL, ex.CL, lg.CM,
               ex.CM, lg.CL - clean.CL);
   EXPECT_LT(std::fabs(ex.CL - lg.CL), 0.1 * std::fabs(lg.CL - clean.CL));
@@ -181,6 +183,7 @@ TEST(FlapRotation, MeasuredEffectOnTheListedCaseAndTheFlapExample) {
   const std::string ex_file = VLMFIG_EXAMPLES_DIR "/flap_derivatives.toml";
   for (bool exact : {false, true}) {
     Case c = io::read_case_file(ex_file);
+    c.model.flaps_in_lattice = false;
     c.model.flap_rotation_exact = exact;
     const Result r = analyze(c);
     for (const PointResult& p : r.points)

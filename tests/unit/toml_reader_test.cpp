@@ -86,7 +86,13 @@ TEST(TomlReader, TypeAndRangeErrorsNameTheKey) {
 TEST(TomlReader, ReferenceVariantSetsEveryImplementedSwitch) {
   const Case c = parse_case("[model]\nvariant = \"reference\"\n");
   EXPECT_EQ(c.model.variant, Variant::reference);
-  for (const auto& s : model_switches()) EXPECT_EQ(c.model.*(s.member), s.implemented_when_true) << s.key;
+  // Every implemented switch on, except the flap deflection model: the
+  // reference deflects flaps by the linear model (model.cpp, issue 22).
+  const Model preset = model_preset(Variant::reference);
+  for (const auto& s : model_switches()) {
+    EXPECT_EQ(c.model.*(s.member), preset.*(s.member)) << s.key;
+    EXPECT_EQ(c.model.*(s.member), s.implemented_when_true && s.member != &Model::flap_rotation_exact) << s.key;
+  }
   // A switch set back to the 1990 behaviour after the variant.
   EXPECT_FALSE(parse_case("[model]\nvariant = \"reference\"\nexact_ground_image = false\n").model.exact_ground_image);
 }

@@ -3,8 +3,9 @@
 // Every switch is named after the *corrected* behaviour; `false` reproduces
 // TOO.FOR (NASA CR-185572, App. B). The `legacy` preset therefore has all
 // switches false ("all quirks on"). The `reference` variant sets every
-// implemented switch true (docs/variants.md); it is the default of Case and
-// of the TOML reader.
+// implemented switch true except flap_rotation_exact (its flaps deflect by
+// the linear model on the lattice built around them: model.cpp,
+// docs/variants.md); it is the default of Case and of the TOML reader.
 #pragma once
 
 #include <span>
@@ -74,6 +75,11 @@ struct Model {
   // Q16. PERPLE/PERPTE: flapped points only lowered by DISTN sin(delta)
   // cos(DI); true: rotated about the hinge line (lattice.hpp deflect_flaps),
   // slopes from the rotated surface.
+  // With flaps_in_lattice the two choices are the two deflection models of
+  // the fitted lattice (lattice.hpp deflect_fitted_flaps): true, `exact`, a
+  // rigid facet rotated about the hinge, the wake leaving the deflected
+  // trailing edge; false, `linear`, normals rotated and geometry in place
+  // (AVL's); they differ by O(delta^2) in free air.
   bool flap_rotation_exact = false;
   // Q17. Dihedral only in the normals; true: also in the geometry,
   // z += |y| tan(DI) (lattice.hpp apply_dihedral), hence in the images and
@@ -115,6 +121,16 @@ struct Model {
   // factorises the row-equilibrated matrix (solver.hpp), so that rcond
   // measures the conditioning, not the ratio of the panel sizes.
   bool cosine_control_points_glauert = false;
+  // Q24. GEOM/FLAPLE/FLAPTE: the lattice ignores the flaps and FLAPTE/FLAPLE
+  // deflect every point inside a flap's region, so a panel may straddle a
+  // hinge (its control point on one side, its vortex on the other) and a
+  // strip a side edge, and a point on a side edge, shared by two strips,
+  // moves for both: the flap's area jumps by a strip as the lattice or the
+  // hinge moves by round-off. true: the lattice is built around the flaps
+  // (lattice.hpp build_fitted_lattice: a strip edge at every side edge, a
+  // chordwise lattice line on every hinge, the trailing legs bent at the
+  // hinge), a panel is on a flap or not by construction.
+  bool flaps_in_lattice = false;
 };
 
 Model model_preset(Variant v) noexcept;

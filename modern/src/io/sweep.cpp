@@ -278,6 +278,11 @@ std::vector<std::string> point_warnings(const PointResult& p, const WakeOptions&
        << " iterations (stopped at wake.max_iterations = " << wake.max_iterations.value_or(p.wake.iterations)
        << " before passing the convergence test; residual " << p.wake.residual_deg << " deg, tolerance "
        << wake.tolerance_deg << " deg)";
+    if (p.wake.ground_safeguard_nodes > 0)
+      os << "; " << p.wake.ground_safeguard_nodes << " wake node moves were held by the ground safeguard: the "
+         << "traced step (wake.node_spacing" << (wake.node_spacing ? " = " + format_number(*wake.node_spacing) : "")
+         << ") is longer than the trailing edge's height above the ground allows; a spacing of at most half the "
+            "lowest trailing-edge height converges (the reference's own spacing when wake.node_spacing is not given)";
     w.push_back(os.str());
   }
   if (p.rcond > 0.0 && p.rcond < kRcondWarnBelow) {

@@ -109,7 +109,17 @@ std::vector<Vec3> edge_corners(const Lattice& lat, int i, bool right_edge) {
 
 std::vector<int> flap_panel_ids(const Case& c) {
   const PlanformGeometry g = make_planform(c.planform, c.model);
-  Lattice base = build_lattice(g, c.lattice);
+  LatticeOptions opt = c.lattice;
+  opt.glauert_midpoint_control = c.model.cosine_control_points_glauert;
+  if (c.model.flaps_in_lattice) {
+    // The fitted lattice knows its flaps (Lattice::panel_flap).
+    const std::vector<FlapInput> in = flap_inputs(c, {});
+    const Lattice lat = make_lattice(g, opt, c.surface, in, c.model);
+    std::vector<int> id(lat.size(), 0);
+    for (std::size_t n = 0; n < lat.size(); ++n) id[n] = lat.panel_flap[n] + 1;
+    return id;
+  }
+  Lattice base = build_lattice(g, opt);
   apply_surface(base, g, c.surface);
   std::vector<int> id(base.size(), 0);
   const double cr = c.planform.root_chord;

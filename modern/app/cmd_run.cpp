@@ -260,11 +260,8 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
               if (c.method == vlmfig::Method::lifting_line && o->solver == "fortran")
                 throw SweepError("--solver fortran runs the 1990 vortex lattice only, not [model] method = "
                                  "\"lifting_line\"");
-              if (c.method == vlmfig::Method::lifting_line && c.lattice.spanwise < vlmfig::kLiftingLineMinSections &&
-                  !o->quiet)
-                std::cerr << "vlmfig: warning: lattice.spanwise = " << c.lattice.spanwise
-                          << ": the lifting line is coarse below " << vlmfig::kLiftingLineMinSections
-                          << " sections per half span (CL error above about 0.1 %, docs/lifting-line.md)\n";
+              if (!o->quiet)
+                for (const auto& w : vlmfig::lifting_line_warnings(c)) std::cerr << "vlmfig: warning: " << w << "\n";
               const bool to_file = !o->output.empty() && o->output != "-";
               std::optional<vlmfig::io::ShardSpec> shard;
               if (!o->shard.empty()) shard = vlmfig::io::parse_shard(o->shard);

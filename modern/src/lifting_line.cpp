@@ -1,5 +1,7 @@
 // lifting_line.cpp - numerical lifting line (Phillips & Snyder 2000) with
-// jointed horseshoes, Newton solve, ground images (Phillips & Hunsaker 2013).
+// jointed horseshoes, Reid & Hunsaker's blended lifting line and Goates &
+// Hunsaker's swept sections (the default formulation), Newton solve, ground
+// images (Phillips & Hunsaker 2013).
 #include "vlmfig/lifting_line.hpp"
 
 #include <algorithm>
@@ -89,6 +91,15 @@ struct SectionLift {
     if (slope) *slope = m / kDeg;
     return C[k - 1] + m * (ad - A[k - 1]);
   }
+  // The table's zero-lift angle (the first sign change of CL, linear
+  // between rows); 0 when CL does not change sign in the table.
+  double zero_lift_rad() const {
+    const auto& A = s->polar_alpha_deg;
+    const auto& C = s->polar_CL;
+    for (std::size_t k = 1; k < A.size(); ++k)
+      if ((C[k - 1] <= 0.0) != (C[k] <= 0.0)) return (A[k - 1] - C[k - 1] * (A[k] - A[k - 1]) / (C[k] - C[k - 1])) * kDeg;
+    return 0.0;
+  }
   double column(const std::vector<double>& col, double a_rad) const {
     if (col.empty()) return 0.0;
     const auto& A = s->polar_alpha_deg;
@@ -160,30 +171,59 @@ LiftingLineSolution solve_lifting_line(const Case& c, const OperatingPoint& op) 
     const double eta = 0.5 * (1.0 - std::cos(kPi * (i - 0.5) / nh));
     ycp[static_cast<std::size_t>(k)] = (k < nh ? -1.0 : 1.0) * s * eta;
   }
+  const bool gh = c.lifting_line.formulation == LiftingLineFormulation::goates_hunsaker;
   const std::size_t un = static_cast<std::size_t>(n);
   out.nodes.resize(un + 1);
-  std::vector<Vec3> joint(un + 1);
+  for (std::size_t k = 0; k <= un; ++k) out.nodes[k] = locus(ynode[k]);
+  // Lifting-line tangent at the nodes (central differences; one-sided at the
+  // tips): at the root node of a swept wing the mean of the two halves.
+  std::vector<Vec3> tnode(un + 1);
   for (std::size_t k = 0; k <= un; ++k) {
-    out.nodes[k] = locus(ynode[k]);
-    joint[k] = out.nodes[k] + (kJointChords * g.chord(std::fabs(ynode[k]))) * chordwise(ynode[k]);
+    const Vec3 d = out.nodes[std::min(k + 1, un)] - out.nodes[k > 0 ? k - 1 : 0];
+    tnode[k] = (1.0 / norm(d)) * d;
+  }
+  // Joint direction: Phillips-Snyder as written here: along the section
+  // chord. Goates-Hunsaker: the chord's part normal to the lifting line
+  // (Reid & Hunsaker; MachUpX "Place vortex joints").
+  auto joint_direction = [&](Vec3 chord_dir, Vec3 tangent) {
+    if (!gh) return chord_dir;
+    const double k = dot(tangent, chord_dir);
+    return (1.0 / std::sqrt(std::max(1.0 - k * k, 1e-300))) * (chord_dir - k * tangent);
+  };
+  std::vector<Vec3> joint(un + 1);
+  std::vector<double> joint_len(un + 1);
+  for (std::size_t k = 0; k <= un; ++k) {
+    joint_len[k] = kJointChords * g.chord(std::fabs(ynode[k]));
+    joint[k] = out.nodes[k] + joint_len[k] * joint_direction(chordwise(ynode[k]), tnode[k]);
   }
   out.control.resize(un);
   out.chord.resize(un);
   out.area.resize(un);
-  std::vector<Vec3> dl(un), ua(un), unv(un);
-  std::vector<Horseshoe> hs(un);
+  std::vector<Vec3> dl(un), ua(un), unv(un), us(un);
+  std::vector<double> cos_sweep(un, 1.0);
   std::vector<double> a_zero(un, 0.0), cm0(un, 0.0);  // alpha offset (rad) added to the geometric angle; cm
   const SectionOptions& sec = c.section;
+  const SectionLift lift{&sec};
   const double zero_lift = sec.has_polar() ? 0.0 : sec.zero_lift_alpha_deg * kDeg - 2.0 * c.surface.camber_ratio;
+  const double polar_zero_lift = sec.has_polar() ? lift.zero_lift_rad() : 0.0;
   for (std::size_t i = 0; i < un; ++i) {
     out.control[i] = locus(ycp[i]);
     out.chord[i] = g.chord(std::fabs(ycp[i]));
     dl[i] = out.nodes[i + 1] - out.nodes[i];
-    out.area[i] = out.chord[i] * norm(dl[i]);
-    ua[i] = chordwise(ycp[i]);
-    unv[i] = normal(ycp[i]);
-    hs[i] = {joint[i], out.nodes[i], out.nodes[i + 1], joint[i + 1]};
-    a_zero[i] = -zero_lift;
+    us[i] = (1.0 / norm(dl[i])) * dl[i];
+    // cos of the local sweep: the lifting line's y-z projection per length.
+    cos_sweep[i] = std::sqrt(us[i].y * us[i].y + us[i].z * us[i].z);
+    if (gh) {
+      // Section frame normal to the lifting line; dS the planform area.
+      ua[i] = joint_direction(chordwise(ycp[i]), us[i]);
+      unv[i] = cross(ua[i], us[i]);
+      out.area[i] = out.chord[i] * norm(dl[i]) * cos_sweep[i];
+    } else {
+      ua[i] = chordwise(ycp[i]);
+      unv[i] = normal(ycp[i]);
+      out.area[i] = out.chord[i] * norm(dl[i]);
+    }
+    double a_flap = 0.0;
     cm0[i] = -kPi * c.surface.camber_ratio;  // thin-airfoil parabolic camber
     // Trailing-edge flaps (hinge in the right half; mirrored).
     const double ay = std::fabs(ycp[i]);
@@ -197,10 +237,49 @@ LiftingLineSolution solve_lifting_line(const Case& c, const OperatingPoint& op) 
       if (!(out.chord[i] > 0.0)) continue;
       const FlapEffect e = flap_effect((xte - xh) / out.chord[i]);
       const double d = op.flap_deflections_deg[f] * kDeg * sec.flap_efficiency;
-      a_zero[i] += e.alpha * d;
+      a_flap += e.alpha * d;
       cm0[i] += e.cm * d;
     }
+    a_zero[i] = a_flap - zero_lift;
+    // Goates-Hunsaker swept section (thin-airfoil theory in the section
+    // normal to the lifting line): the zero-lift angle becomes
+    // alpha_L0 / cos(sweep), the lift slope is unchanged.
+    if (gh) a_zero[i] = a_zero[i] / cos_sweep[i] + polar_zero_lift * (1.0 - 1.0 / cos_sweep[i]);
   }
+
+  // The lifting line control point i sees. Phillips-Snyder: the true one.
+  // Goates-Hunsaker (Reid & Hunsaker's blending, as MachUpX builds it): node
+  // k moves towards the straight tangent line through control point i,
+  //   P_eff = w (P_cp + tau_i ds) + (1 - w) P_k,  w = exp(-sigma_i ds^2),
+  //   sigma_i = (2 / (b_seg blending cos(sweep_i)))^2,
+  // ds the signed span-wise (y-z) distance from the control point to node k,
+  // tau_i the tangent scaled to unit y-z length, b_seg the semi-span; tangent
+  // and chord direction blended alike and the joints re-placed on the
+  // effective line. Near its own control point the line is straight, so the
+  // root kink induces no unbounded velocity there; far away it is the true
+  // line. Forces use the true bound segments.
+  const double arc = 1.0 / cdih;  // y-z length per unit |y| (dihedral)
+  std::vector<Vec3> pe(un + 1), je(un + 1);
+  auto seen_by = [&](std::size_t i) {
+    if (!gh) {
+      pe = out.nodes;
+      je = joint;
+      return;
+    }
+    const double sigma = std::pow(2.0 / (s * arc * c.lifting_line.blending_distance * cos_sweep[i]), 2);
+    const Vec3 tau = (1.0 / cos_sweep[i]) * us[i];
+    const Vec3 ca = chordwise(ycp[i]);
+    for (std::size_t k = 0; k <= un; ++k) {
+      const double ds = (ynode[k] - ycp[i]) * arc;
+      const double w = std::exp(-sigma * ds * ds);
+      pe[k] = w * (out.control[i] + ds * tau) + (1.0 - w) * out.nodes[k];
+      Vec3 t = w * us[i] + (1.0 - w) * tnode[k];
+      t = (1.0 / norm(t)) * t;
+      Vec3 cd = w * ca + (1.0 - w) * chordwise(ynode[k]);
+      cd = (1.0 / norm(cd)) * cd;
+      je[k] = pe[k] + joint_len[k] * joint_direction(cd, t);
+    }
+  };
 
   // Influence of every horseshoe (and its ground image) at every control point.
   std::optional<GroundPlane> ground;
@@ -211,44 +290,51 @@ LiftingLineSolution solve_lifting_line(const Case& c, const OperatingPoint& op) 
     for (const Vec3& p : joint) lowest = std::min(lowest, height_above_ground(p, *ground));
     // The trailing edge of every section (its chord line) must be above too.
     for (std::size_t i = 0; i < un; ++i)
-      lowest = std::min(lowest, height_above_ground(out.control[i] + (0.75 * out.chord[i]) * ua[i], *ground));
+      lowest = std::min(lowest, height_above_ground(out.control[i] + (0.75 * out.chord[i]) * chordwise(ycp[i]), *ground));
     if (!(lowest > 0.0))
       throw InputError("flight.height_over_span = " + fmt(*op.height_over_span) +
                        " puts part of the wing at or below the ground at alpha = " + fmt(op.alpha_deg) + " deg");
   }
-  std::vector<Horseshoe> img;
-  if (ground)
-    for (const Horseshoe& h : hs)  // mirrored, opposite sense: run it backwards
-      img.push_back({ground_map(h.jb, *ground), ground_map(h.b, *ground), ground_map(h.a, *ground),
-                     ground_map(h.ja, *ground)});
   std::vector<Vec3> v(un * un);  // v[i * n + j]: at control point i, horseshoe j
-  for (std::size_t i = 0; i < un; ++i)
+  for (std::size_t i = 0; i < un; ++i) {
+    seen_by(i);
     for (std::size_t j = 0; j < un; ++j) {
-      Vec3 w = horseshoe_velocity(out.control[i], hs[j], uinf, i != j);
-      if (ground) w += horseshoe_velocity(out.control[i], img[j], uinf, true);
+      const Horseshoe h{je[j], pe[j], pe[j + 1], je[j + 1]};
+      Vec3 w = horseshoe_velocity(out.control[i], h, uinf, i != j);
+      if (ground) {  // mirrored, opposite sense: run it backwards
+        const Horseshoe m{ground_map(h.jb, *ground), ground_map(h.b, *ground), ground_map(h.a, *ground),
+                          ground_map(h.ja, *ground)};
+        w += horseshoe_velocity(out.control[i], m, uinf, true);
+      }
       v[i * un + j] = w;
     }
+  }
 
-  const SectionLift lift{&sec};
   auto section_alpha = [&](std::size_t i, Vec3 V) { return std::atan2(dot(V, unv[i]), dot(V, ua[i])); };
+  // The velocity that carries the section's dynamic pressure: Goates-
+  // Hunsaker the part normal to the lifting line, Phillips-Snyder all of it.
+  auto in_plane = [&](std::size_t i, Vec3 V) { return gh ? V - dot(V, us[i]) * us[i] : V; };
 
   // Linearised solution (Phillips & Snyder eq. 16 form): small angles,
-  // |V| = V_inf, alpha_i = alpha_inf,i + sum_j (v_ij . u_n) Gamma_j.
+  // |V| = V_inf, alpha_i = alpha_inf,i + sum_j (v_ij . u_n) Gamma_j / |V_inf,ip|.
   Eigen::MatrixXd a(n, n);
   Eigen::VectorXd b(n);
   for (std::size_t i = 0; i < un; ++i) {
     double slope = 0.0;
     const double cl0 = lift.cl(section_alpha(i, uinf) + a_zero[i], &slope);
-    b(static_cast<Eigen::Index>(i)) = cl0 * out.area[i];
+    const Vec3 vip = in_plane(i, uinf);
+    const double q2 = dot(vip, vip);
+    b(static_cast<Eigen::Index>(i)) = q2 * cl0 * out.area[i];
     for (std::size_t j = 0; j < un; ++j)
       a(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
-          (i == j ? 2.0 * norm(cross(uinf, dl[i])) : 0.0) - slope * out.area[i] * dot(v[i * un + j], unv[i]);
+          (i == j ? 2.0 * norm(cross(uinf, dl[i])) : 0.0) -
+          std::sqrt(q2) * slope * out.area[i] * dot(v[i * un + j], unv[i]);
   }
   Eigen::PartialPivLU<Eigen::MatrixXd> lu(a);
   Eigen::VectorXd gam = lu.solve(b);
   out.gamma_linear = gam;
 
-  // Newton on R_i = 2 |V_i x dl_i| G_i - |V_i|^2 CL_i(alpha_i) dS_i.
+  // Newton on R_i = 2 |V_i x dl_i| G_i - |V_ip,i|^2 CL_i(alpha_i) dS_i.
   std::vector<Vec3> V(un);
   auto velocities = [&](const Eigen::VectorXd& G) {
     for (std::size_t i = 0; i < un; ++i) {
@@ -264,7 +350,8 @@ LiftingLineSolution solve_lifting_line(const Case& c, const OperatingPoint& op) 
     for (std::size_t i = 0; i < un; ++i) {
       const auto ii = static_cast<Eigen::Index>(i);
       const Vec3 w = cross(V[i], dl[i]);
-      const double wn = norm(w), v2 = dot(V[i], V[i]);
+      const Vec3 vip = in_plane(i, V[i]);
+      const double wn = norm(w), v2 = dot(vip, vip);
       double slope = 0.0;
       const double ai = section_alpha(i, V[i]);
       const double cl = lift.cl(ai + a_zero[i], &slope);
@@ -275,8 +362,9 @@ LiftingLineSolution solve_lifting_line(const Case& c, const OperatingPoint& op) 
         const Vec3& vij = v[i * un + j];
         const double dwn = wn > 0.0 ? dot(w, cross(vij, dl[i])) / wn : 0.0;
         const double dalpha = (va * dot(vij, unv[i]) - vn * dot(vij, ua[i])) / (va * va + vn * vn);
+        // d|V_ip|^2 / dGamma_j = 2 V_ip . v_ij (V_ip is normal to u_s).
         jac(ii, static_cast<Eigen::Index>(j)) = 2.0 * dwn * G(ii) + (i == j ? 2.0 * wn : 0.0) -
-                                               (2.0 * dot(V[i], vij) * cl + v2 * slope * dalpha) * out.area[i];
+                                               (2.0 * dot(vip, vij) * cl + v2 * slope * dalpha) * out.area[i];
       }
     }
   };
@@ -336,7 +424,10 @@ LiftingLineSolution solve_lifting_line(const Case& c, const OperatingPoint& op) 
     const double ai = section_alpha(i, V[i]) + a_zero[i];
     const double cmi = cm0[i] + lift.column(sec.polar_Cm, ai);
     const double ds_y = dl[i].y / std::max(norm(dl[i]), 1e-300);
-    cm += v2 * cmi * out.chord[i] * out.area[i] * ds_y / (S * cref);
+    // Goates-Hunsaker: cm / cos(sweep) on the normal chord c cos(sweep) at
+    // the in-plane dynamic pressure, i.e. q_ip cm c dS (dS planform area).
+    const Vec3 vip = in_plane(i, V[i]);
+    cm += dot(vip, vip) * cmi * out.chord[i] * out.area[i] * ds_y / (S * cref);
     if (!sec.polar_CD.empty()) {
       const double cd = lift.column(sec.polar_CD, ai);
       const Vec3 dhat = (1.0 / std::sqrt(v2)) * V[i];
@@ -512,6 +603,47 @@ void load_polar(const std::filesystem::path& file, SectionOptions& s) {
   s.polar_Cm = std::move(CM);
 }
 
+double quarter_chord_sweep_deg(const PlanformGeometry& g) {
+  // Sampled finely enough for cranks (the locus is piecewise smooth).
+  constexpr int kSamples = 400;
+  double worst = 0.0;
+  auto x = [&](double y) { return g.x_leading_edge(y) + 0.25 * g.chord(y); };
+  for (int k = 0; k < kSamples; ++k) {
+    const double y0 = g.semi_span * k / kSamples, y1 = g.semi_span * (k + 1) / kSamples;
+    worst = std::max(worst, std::fabs(std::atan2(x(y1) - x(y0), y1 - y0)));
+  }
+  return worst / kDeg;
+}
+
+std::vector<std::string> lifting_line_warnings(const Case& c) {
+  std::vector<std::string> w;
+  if (c.method != Method::lifting_line) return w;
+  if (c.lattice.spanwise < kLiftingLineMinSections)
+    w.push_back("lattice.spanwise = " + std::to_string(c.lattice.spanwise) + ": the lifting line is coarse below " +
+                std::to_string(kLiftingLineMinSections) +
+                " sections per half span (CL error above about 0.1 %, docs/lifting-line.md)");
+  PlanformGeometry g;
+  try {
+    g = make_planform(c.planform, c.model);
+  } catch (const std::invalid_argument&) {
+    return w;  // refused by the analysis with its own message
+  }
+  const double sweep = quarter_chord_sweep_deg(g);
+  if (c.lifting_line.formulation == LiftingLineFormulation::phillips_snyder && sweep > kLiftingLineKinkDeg)
+    w.push_back("model.lifting_line = \"phillips_snyder\" on a quarter-chord line swept " + fmt(sweep) +
+                " deg: this formulation does not converge on swept wings (the root kink's induced velocity grows "
+                "without bound as the sections are refined; CL and the root section change with "
+                "lattice.spanwise); use \"goates_hunsaker\" (docs/lifting-line.md)");
+  if (g.aspect_ratio < kLiftingLineMinAspectRatio || sweep > kLiftingLineMaxSweepDeg + 1e-9 ||
+      c.planform.shape == PlanformKind::delta)
+    w.push_back("aspect ratio " + fmt(g.aspect_ratio) + ", quarter-chord sweep " + fmt(sweep) +
+                " deg: outside what the lifting line is verified for (aspect ratio >= " +
+                fmt(kLiftingLineMinAspectRatio) + ", sweep <= " + fmt(kLiftingLineMaxSweepDeg) +
+                " deg); a section theory does not hold on a low-aspect-ratio or strongly swept wing (delta wings: "
+                "use method = \"vortex_lattice\")");
+  return w;
+}
+
 std::vector<ValidationIssue> lifting_line_issues(const Case& c) {
   std::vector<ValidationIssue> out;
   auto bad = [&](std::string key, std::string value, std::string msg) {
@@ -526,6 +658,9 @@ std::vector<ValidationIssue> lifting_line_issues(const Case& c) {
     bad("section.flap_efficiency", format_number(s.flap_efficiency), "must be within (0, 1]");
   if (!s.polar_file.empty() && !s.has_polar()) bad("section.polar", "'" + s.polar_file + "'", "was not read");
   if (c.method != Method::lifting_line) return out;
+  const double blend = c.lifting_line.blending_distance;
+  if (!std::isfinite(blend) || !(blend > 0.0))
+    bad("lifting_line.blending_distance", format_number(blend), "must be finite and > 0");
   if (c.lattice.spanwise > 2000)
     bad("lattice.spanwise", std::to_string(c.lattice.spanwise),
         "must be <= 2000 sections per half span for the lifting line (a dense 4000 x 4000 Newton system)");

@@ -2,6 +2,8 @@
 # (label lifting_line).
 add_executable(lifting_line_tests lifting_line_test.cpp)
 target_link_libraries(lifting_line_tests PRIVATE vlmfig::vlmfig GTest::gtest_main)
+# The example case files (a delta wing for the range warning).
+target_compile_definitions(lifting_line_tests PRIVATE VLMFIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set(_w -Wall -Wextra -Wpedantic)
 if(VLMFIG_WERROR)
   list(APPEND _w -Werror)

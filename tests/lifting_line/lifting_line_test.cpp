@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -577,4 +578,196 @@ TEST(Flapping, TwistingLowersThePowerDownToTheEllipticBound) {
   o.cycle = FlappingCycle::optimum_twist;
   o.mean_CL = 0.2;
   EXPECT_THROW((void)solve_flapping(o), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------------------
+// Swept wings (issue 27): the Goates-Hunsaker formulation converges, its root
+// section is finite, it lies within a stated band of the project's lattice;
+// the Phillips-Snyder formulation does neither and draws a warning.
+namespace {
+// A trapezoid of aspect ratio A, taper ratio, quarter-chord sweep (aft
+// positive): tan(Lambda_LE) = tan(Lambda_c/4) + (1 - taper) / (4 s).
+Case swept(double aspect, double taper, double sweep_c4_deg, int sections, double alpha_deg,
+           LiftingLineFormulation f = LiftingLineFormulation::goates_hunsaker) {
+  Case c;
+  c.method = Method::lifting_line;
+  c.lifting_line.formulation = f;
+  c.planform.shape = PlanformKind::trapezoid;
+  c.planform.root_chord = 1.0;
+  c.planform.tip_chord = taper;
+  c.planform.span = aspect * (1.0 + taper) / 2.0;
+  const double s = c.planform.span / 2.0;
+  c.planform.leading_edge_sweep_deg = {std::atan(std::tan(sweep_c4_deg * kDeg) + (1.0 - taper) / (4.0 * s)) / kDeg};
+  c.lattice.spanwise = sections;
+  c.flight.alpha_deg = {alpha_deg};
+  return c;
+}
+
+// Local lift coefficient of the innermost right section, 2 Gamma / (V c)
+// (Kutta-Joukowski per unit span, the same for both formulations).
+double root_cl(const LiftingLineSolution& s) {
+  const std::size_t i = s.control.size() / 2;
+  return 2.0 * s.gamma(static_cast<Eigen::Index>(i)) / s.chord[i];
+}
+
+// The lattice's CL_potential and its Trefftz-plane induced drag, from its
+// strips' circulation G (Gamma / (V c_root): CL_p = sum 4 G dy / S cos a):
+// the trailing vortices G_{k-1} - G_k at the strip edges, the downwash at
+// the strip centres, CDi = sum G w dy / S over the span (flat wake).
+struct LatticeDrag {
+  double CL = 0.0, CDi_trefftz = 0.0, CL_from_strips = 0.0;
+};
+LatticeDrag lattice(Case c, int chordwise, int spanwise) {
+  c.method = Method::vortex_lattice;
+  c.lattice = {chordwise, spanwise, Spacing::cosine};
+  c.wake.model = WakeModel::flat;
+  const PointSolution p = solve_point(c, operating_points(c).front());
+  const double S = p.planform.area;
+  std::vector<StripLoad> half = p.loads.strips;
+  std::sort(half.begin(), half.end(), [](const StripLoad& a, const StripLoad& b) { return a.y < b.y; });
+  std::vector<double> y, w, g;  // full span, left to right
+  for (auto it = half.rbegin(); it != half.rend(); ++it) y.push_back(-it->y), w.push_back(it->width), g.push_back(it->circulation);
+  for (const StripLoad& st : half) y.push_back(st.y), w.push_back(st.width), g.push_back(st.circulation);
+  const std::size_t n = y.size();
+  LatticeDrag out;
+  out.CL = p.loads.CL_potential;
+  const double a = c.flight.alpha_deg.front() * kDeg;
+  for (std::size_t i = 0; i < n; ++i) {
+    double wt = 0.0;
+    for (std::size_t k = 0; k <= n; ++k) {
+      const double gk = (k > 0 ? g[k - 1] : 0.0) - (k < n ? g[k] : 0.0);
+      const double yk = k < n ? y[k] - 0.5 * w[k] : y[n - 1] + 0.5 * w[n - 1];
+      wt += gk / (2.0 * kPi * (yk - y[i]));
+    }
+    out.CDi_trefftz += g[i] * wt * w[i] / S;
+    out.CL_from_strips += 2.0 * g[i] * w[i] / S * std::cos(a);
+  }
+  return out;
+}
+}  // namespace
+
+// The wings of issue 27: aft and forward sweep to 45 deg, A = 4..12, tapered
+// and untapered, at alpha 5 deg (where the issue measured the
+// Phillips-Snyder formulation).
+constexpr double kSweptAlphaDeg = 5.0;
+const std::vector<double> kSweepsDeg{-45.0, -30.0, 20.0, 30.0, 45.0};
+const std::vector<double> kAspects{4.0, 8.0, 12.0};
+const std::vector<double> kTapers{1.0, 0.4};
+
+TEST(LiftingLineSwept, ConvergesWithAFiniteRootSection) {
+  // The issue's criterion: CL changes by less than 0.3 % from 80 to 160
+  // sections a half. The root section's local cl (2 Gamma / V c) and the
+  // Trefftz CDi must settle too: asserted to 1 % (observed <= 0.05 %); with
+  // the kinked line (Phillips-Snyder) the root cl changes by a factor 2-3
+  // and CDi_trefftz by 10 % and more per doubling, both ways.
+  constexpr double kCLChange = 3e-3, kRootChange = 1e-2, kDragChange = 1e-2;
+  for (double sw : kSweepsDeg)
+    for (double A : kAspects)
+      for (double t : kTapers) {
+        const LiftingLineSolution s80 = solve(swept(A, t, sw, 80, kSweptAlphaDeg));
+        const LiftingLineSolution s160 = solve(swept(A, t, sw, 160, kSweptAlphaDeg));
+        const double dcl = s160.loads.CL / s80.loads.CL - 1.0;
+        const double droot = root_cl(s160) / root_cl(s80) - 1.0;
+        const double ddrag = s160.record.CDi_trefftz / s80.record.CDi_trefftz - 1.0;
+        std::printf("sweep %+5.1f A %4.1f taper %.1f: CL %.5f -> %.5f (%+.1e), root cl %.4f (%+.1e), CDi_T %+.1e\n", sw,
+                    A, t, s80.loads.CL, s160.loads.CL, dcl, root_cl(s160), droot, ddrag);
+        EXPECT_TRUE(s160.record.converged);
+        EXPECT_LT(std::fabs(dcl), kCLChange) << sw << " " << A << " " << t;
+        EXPECT_LT(std::fabs(droot), kRootChange) << sw << " " << A << " " << t;
+        EXPECT_LT(std::fabs(ddrag), kDragChange) << sw << " " << A << " " << t;
+        // Finite and of the wing's order: a singular root goes to 0 (aft
+        // sweep) or grows without bound (forward sweep).
+        EXPECT_GT(root_cl(s160), 0.5 * s160.loads.CL) << sw << " " << A << " " << t;
+        EXPECT_LT(root_cl(s160), 1.5 * s160.loads.CL) << sw << " " << A << " " << t;
+      }
+}
+
+TEST(LiftingLineSwept, WithinTheStatedBandOfTheLattice) {
+  // Lattice: 12 chordwise x 40 cosine strips, flat wake, computed now (its
+  // CL_potential is within 0.2 % and its Trefftz CDi within 1.5 % of 20 x 80
+  // on these wings). The lifting line lies ABOVE the lattice's potential lift:
+  //  - on unswept wings by the section theory's missing chordwise loading of
+  //    the tip regions, a gap ~ 0.43 / A (LatticeBelowTheLiftingLineByAGap... above);
+  //  - on swept wings the blended line straightens the kinked line near each
+  //    control point, so the root's "centre effect" (aft sweep: downwash
+  //    unloading the root; forward sweep: upwash loading it) is only partly
+  //    present: the gap grows with aft sweep (A x gap up to 0.7 at 30-45 deg)
+  //    and shrinks with forward sweep (A x gap down to 0.1 at -45 deg).
+  // Stated band: -0.1 / A < 1 - CL_lattice / CL_lifting_line < 0.75 / A
+  // over sweep -30..45 deg, A = 4..12, taper 1 and 0.4 (observed A x gap
+  // -0.01 at A = 12, -30 deg, taper 0.4, up to 0.69 at A = 12, 30 deg).
+  // Span efficiency e = CL^2 / (pi A CDi_T): the lifting line's is up to
+  // 11 % below the lattice's on aft-swept untapered wings (it carries more
+  // load outboard, where the lattice's tip chords unload) and within 2 % of
+  // it on forward-swept ones: band 0.85 < e_ll / e_lattice < 1.05.
+  constexpr double kGapTimesAHigh = 0.75, kGapTimesALow = -0.1, kEfficiencyLow = 0.85, kEfficiencyHigh = 1.05;
+  for (double sw : {-30.0, 0.0, 20.0, 30.0, 45.0})
+    for (double A : kAspects)
+      for (double t : kTapers) {
+        const LiftingLineSolution ll = solve(swept(A, t, sw, 80, kSweptAlphaDeg));
+        const LatticeDrag vl = lattice(swept(A, t, sw, 80, kSweptAlphaDeg), 12, 40);
+        // The strip circulations carry the lattice's lift (0.4 % at this
+        // resolution: CL_potential uses the near-field bound-vortex forces).
+        ASSERT_NEAR(vl.CL_from_strips / vl.CL, 1.0, 1e-2) << "strip circulation units";
+        const double gap = 1.0 - vl.CL / ll.loads.CL;
+        const double e_ll = ll.loads.CL * ll.loads.CL / (kPi * A * ll.record.CDi_trefftz);
+        const double e_vl = vl.CL * vl.CL / (kPi * A * vl.CDi_trefftz);
+        std::printf("sweep %+5.1f A %4.1f taper %.1f: CL ll %.5f lattice %.5f gap %.4f (A x gap %.3f); e ll %.4f "
+                    "lattice %.4f\n",
+                    sw, A, t, ll.loads.CL, vl.CL, gap, A * gap, e_ll, e_vl);
+        EXPECT_GT(gap, kGapTimesALow / A) << sw << " " << A << " " << t;
+        EXPECT_LT(gap, kGapTimesAHigh / A) << sw << " " << A << " " << t;
+        EXPECT_GT(e_ll / e_vl, kEfficiencyLow) << sw << " " << A << " " << t;
+        EXPECT_LT(e_ll / e_vl, kEfficiencyHigh) << sw << " " << A << " " << t;
+      }
+}
+
+TEST(LiftingLineSwept, PhillipsSnyderDoesNotConvergeAndWarns) {
+  // The issue's case: rectangle A = 8, 30 deg, alpha 5: CL -4 % a doubling
+  // and the root section's cl falling towards 0. The warning names the key.
+  const Case ps80 = swept(8.0, 1.0, 30.0, 80, kSweptAlphaDeg, LiftingLineFormulation::phillips_snyder);
+  const Case ps160 = swept(8.0, 1.0, 30.0, 160, kSweptAlphaDeg, LiftingLineFormulation::phillips_snyder);
+  const LiftingLineSolution a = solve(ps80), b = solve(ps160);
+  std::printf("Phillips-Snyder A 8, 30 deg: CL %.4f -> %.4f, root cl %.4f -> %.4f\n", a.loads.CL, b.loads.CL,
+              root_cl(a), root_cl(b));
+  EXPECT_GT(std::fabs(b.loads.CL / a.loads.CL - 1.0), 3e-3);  // the criterion above, failed
+  EXPECT_LT(root_cl(b), 0.5 * root_cl(a));                     // halves (or worse) a doubling
+  auto has = [](const std::vector<std::string>& w, const std::string& what) {
+    for (const auto& x : w)
+      if (x.find(what) != std::string::npos) return true;
+    return false;
+  };
+  EXPECT_TRUE(has(lifting_line_warnings(ps80), "model.lifting_line = \"phillips_snyder\""));
+  EXPECT_FALSE(has(lifting_line_warnings(swept(8.0, 1.0, 30.0, 80, 5.0)), "phillips_snyder"));
+  // Unswept quarter-chord line (tapered): no kink, no warning; the two
+  // formulations agree there (the same lines, sections and areas; only the
+  // in-plane dynamic pressure drops the induced sidewash's square, observed
+  // 4e-7 relative at alpha 5): 1e-6.
+  const Case straight = swept(8.0, 0.4, 0.0, 40, kSweptAlphaDeg, LiftingLineFormulation::phillips_snyder);
+  EXPECT_TRUE(lifting_line_warnings(straight).empty());
+  const double gh_cl = solve(swept(8.0, 0.4, 0.0, 40, kSweptAlphaDeg)).loads.CL;
+  EXPECT_NEAR(solve(straight).loads.CL / gh_cl, 1.0, 1e-6);
+}
+
+TEST(LiftingLineSwept, WarnsOutsideTheVerifiedRange) {
+  auto warned = [](const Case& c) {
+    for (const auto& x : lifting_line_warnings(c))
+      if (x.find("outside what the lifting line is verified for") != std::string::npos) return true;
+    return false;
+  };
+  EXPECT_FALSE(warned(swept(4.0, 1.0, 45.0, 40, 5.0)));   // the corner of the verified range
+  EXPECT_FALSE(warned(swept(12.0, 0.4, -45.0, 40, 5.0)));
+  EXPECT_TRUE(warned(swept(3.5, 1.0, 0.0, 40, 5.0)));     // low aspect ratio
+  EXPECT_TRUE(warned(swept(8.0, 1.0, 50.0, 40, 5.0)));    // strong sweep
+  EXPECT_TRUE(warned(swept(8.0, 1.0, -50.0, 40, 5.0)));
+  // The project's delta wing (examples/), run with the lifting line.
+  Case delta = io::read_case_file(VLMFIG_SOURCE_DIR "/examples/cambered_twisted_delta.toml");
+  delta.method = Method::lifting_line;
+  EXPECT_TRUE(warned(delta));
+  delta.method = Method::vortex_lattice;
+  EXPECT_TRUE(lifting_line_warnings(delta).empty());  // the lattice is the engine for it
+  // Too few sections (the warning vlmfig run printed before).
+  const auto coarse = lifting_line_warnings(swept(8.0, 1.0, 0.0, 10, 5.0));
+  ASSERT_EQ(coarse.size(), 1u);
+  EXPECT_NE(coarse.front().find("lattice.spanwise = 10"), std::string::npos);
 }

@@ -122,10 +122,27 @@ struct SectionOptions {
   bool has_polar() const noexcept { return !polar_alpha_deg.empty(); }
 };
 
+// The lifting line's formulation ([model] lifting_line; docs/lifting-line.md).
+//  goates_hunsaker: Reid & Hunsaker's jointed horseshoes and blended
+//    effective lifting line per control point, with Goates & Hunsaker's
+//    swept sections (section frame normal to the lifting line, in-plane
+//    dynamic pressure, zero-lift angle / cos(sweep)), as MachUpX implements
+//    them: converges on swept wings.
+//  phillips_snyder: the bound vortices on the kinked quarter-chord locus, the
+//    section in the streamwise plane: does not converge on swept wings.
+enum class LiftingLineFormulation { goates_hunsaker, phillips_snyder };
+struct LiftingLineOptions {
+  LiftingLineFormulation formulation = LiftingLineFormulation::goates_hunsaker;
+  // MachUpX's grid.blending_distance (its default): the width of the blend
+  // from the straight tangent line a control point sees to the true line.
+  double blending_distance = 1.0;
+};
+
 struct Case {
   std::string title;
   Method method = Method::vortex_lattice;
   SectionOptions section;
+  LiftingLineOptions lifting_line;  // [model] lifting_line
   Planform planform;
   std::vector<Flap> flaps;
   LatticeOptions lattice;

@@ -1,5 +1,6 @@
-// lifting_line.hpp - the numerical lifting line (Phillips & Snyder 2000), in
-// and out of ground effect; the second, independent engine.
+// lifting_line.hpp - the numerical lifting line (Phillips & Snyder 2000;
+// on swept wings Reid & Hunsaker 2020 / Goates & Hunsaker's corrections, the
+// default), in and out of ground effect; the second, independent engine.
 //
 // Model (docs/lifting-line.md):
 //  - 2N sections over the span (N = [lattice] spanwise per half span), nodes
@@ -7,11 +8,17 @@
 //    y = (b/2)(1 - cos t), t = i pi / N... as MachUpX does (root and tip both
 //    resolved); control points at t = (i - 1/2) pi / N on the same locus.
 //  - One horseshoe per section: bound segment node i -> node i+1, jointed
-//    trailing legs (aft along the section chord for kJointChords local
-//    chords, then to infinity along the free stream).
+//    trailing legs (aft for kJointChords local chords, then to infinity
+//    along the free stream).
+//  - [model] lifting_line = "goates_hunsaker" (default): each control point
+//    sees a blended effective lifting line, straight through itself (no
+//    root-kink singularity), joints normal to the lifting line, the section
+//    frame normal to the lifting line with the in-plane dynamic pressure and
+//    dS the planform area. "phillips_snyder": the true kinked line, the
+//    streamwise section, dS = c |dl| (docs/lifting-line.md).
 //  - Lifting-line condition at every control point, nonlinear in the local
 //    velocity V_i = V_inf + sum_j v_ij Gamma_j:
-//      R_i = 2 |V_i x dl_i| Gamma_i - |V_i|^2 CL_i(alpha_i) dS_i = 0,
+//      R_i = 2 |V_i x dl_i| Gamma_i - |V_ip,i|^2 CL_i(alpha_i) dS_i = 0,
 //      alpha_i = atan2(V_i . u_n, V_i . u_a)
 //    solved by Newton's method (analytic Jacobian) from the linearised
 //    solution. The section lift CL_i is linear (lift slope, zero-lift angle,
@@ -28,6 +35,7 @@
 
 #include <Eigen/Dense>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "vlmfig/analysis.hpp"
@@ -49,6 +57,16 @@ inline constexpr int kNewtonMaxIterations = 50;
 inline constexpr int kLiftingLineMinSections = 20;
 // [lattice] spanwise when a lifting-line case does not give it.
 inline constexpr int kLiftingLineDefaultSections = 40;
+// The range the Goates-Hunsaker formulation is verified in
+// (tests/lifting_line: converged and within the stated band of the lattice):
+// aspect ratio >= 4 (below it Prandtl's hypothesis of a section lift set by
+// the local angle fails: the chordwise load is not that of a 2-D section;
+// Phillips & Snyder's own limit) and quarter-chord sweep within +-45 deg.
+inline constexpr double kLiftingLineMinAspectRatio = 4.0;
+inline constexpr double kLiftingLineMaxSweepDeg = 45.0;
+// A quarter-chord locus swept by more than this is "swept" for the
+// Phillips-Snyder warning (its root kink).
+inline constexpr double kLiftingLineKinkDeg = 0.5;
 
 struct LiftingLineSolution {
   PlanformGeometry planform;  // root chords
@@ -82,6 +100,18 @@ Result analyze_case(const Case& c, const AnalysisHooks& hooks = {});
 // std::invalid_argument with the rule broken ("line 4: ..."), the caller
 // names the key and value.
 void load_polar(const std::filesystem::path& file, SectionOptions& s);
+
+// The largest |sweep| of the quarter-chord locus over the span, degrees
+// (the lifting line's bound vortices lie on it).
+double quarter_chord_sweep_deg(const PlanformGeometry& g);
+
+// Warnings for a lifting-line case (vlmfig run prints them on stderr): too
+// few sections, the Phillips-Snyder formulation on a swept quarter-chord line
+// (it does not converge there), and a wing outside the range the
+// formulation is verified in (aspect ratio below 4, sweep beyond 45 deg:
+// e.g. the delta wings, where the lattice is the engine to use). Empty for a
+// vortex-lattice case.
+std::vector<std::string> lifting_line_warnings(const Case& c);
 
 // The rules of [section] and of the lifting line's inputs (validate()
 // includes them): key, value, rule.

@@ -312,7 +312,7 @@ void read_surface(const toml::table& t, SurfaceShape& sh) {
 
 void read_model(const toml::table& t, Model& m) {
   const std::string s = "model";
-  std::vector<std::string> allowed{"variant", "method"};  // method: read by read_method
+  std::vector<std::string> allowed{"variant", "method", "lifting_line"};  // method, lifting_line: read_method
   for (const auto& sw : model_switches()) allowed.emplace_back(sw.key);
   check_keys(t, s, allowed);
   if (const toml::node* v = t.get("variant")) {
@@ -325,15 +325,24 @@ void read_model(const toml::table& t, Model& m) {
     if (const toml::node* v = t.get(sw.key)) m.*(sw.member) = get_bool(*v, join(s, sw.key));
 }
 
-// [model] method (the engine; Case::method, not a Model switch).
+// [model] method (the engine; Case::method, not a Model switch) and
+// lifting_line (the lifting line's formulation, Case::lifting_line).
 void read_method(const toml::table& t, Case& c) {
-  const toml::node* v = t.get("method");
-  if (!v) return;
-  const std::string m = get_string(*v, "model.method");
-  if (m == "vortex_lattice") c.method = Method::vortex_lattice;
-  else if (m == "lifting_line") c.method = Method::lifting_line;
-  else
-    throw CaseError(ValidationIssue{"model.method", "must be \"vortex_lattice\" or \"lifting_line\"", "\"" + m + "\""});
+  if (const toml::node* v = t.get("method")) {
+    const std::string m = get_string(*v, "model.method");
+    if (m == "vortex_lattice") c.method = Method::vortex_lattice;
+    else if (m == "lifting_line") c.method = Method::lifting_line;
+    else
+      throw CaseError(ValidationIssue{"model.method", "must be \"vortex_lattice\" or \"lifting_line\"", "\"" + m + "\""});
+  }
+  if (const toml::node* f = t.get("lifting_line")) {
+    const std::string fm = get_string(*f, "model.lifting_line");
+    if (fm == "goates_hunsaker") c.lifting_line.formulation = LiftingLineFormulation::goates_hunsaker;
+    else if (fm == "phillips_snyder") c.lifting_line.formulation = LiftingLineFormulation::phillips_snyder;
+    else
+      throw CaseError(
+          ValidationIssue{"model.lifting_line", "must be \"goates_hunsaker\" or \"phillips_snyder\"", "\"" + fm + "\""});
+  }
 }
 
 // [section]: the lifting line's section data; polar paths are relative to

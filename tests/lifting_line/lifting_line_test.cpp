@@ -771,3 +771,31 @@ TEST(LiftingLineSwept, WarnsOutsideTheVerifiedRange) {
   ASSERT_EQ(coarse.size(), 1u);
   EXPECT_NE(coarse.front().find("lattice.spanwise = 10"), std::string::npos);
 }
+
+TEST(LiftingLineSwept, TheSweptPartOfTheGapIsTheBlendedCentreEffect) {
+  // The explanation of the band above: the lift the blended line gains (aft
+  // sweep) or loses (forward sweep) over the lattice is the root's centre
+  // effect that the blend straightens away. Then a wider blend (less of the
+  // kink seen) must raise CL on the aft-swept wing and lower it on the
+  // forward-swept one, and a narrower blend the reverse; on an unswept wing
+  // the blend changes nothing (the tangent line is the line: round-off).
+  for (double sw : {30.0, -30.0, 0.0}) {
+    double cl[3];
+    const double blend[3] = {0.5, 1.0, 2.0};
+    for (int k = 0; k < 3; ++k) {
+      Case c = swept(8.0, 1.0, sw, 80, kSweptAlphaDeg);
+      c.lifting_line.blending_distance = blend[k];
+      cl[k] = solve(c).loads.CL;
+    }
+    std::printf("sweep %+5.1f: CL at blending 0.5 / 1 / 2: %.5f / %.5f / %.5f\n", sw, cl[0], cl[1], cl[2]);
+    if (sw > 0.0) {
+      EXPECT_LT(cl[0], cl[1]);
+      EXPECT_LT(cl[1], cl[2]);
+    } else if (sw < 0.0) {
+      EXPECT_GT(cl[0], cl[1]);
+      EXPECT_GT(cl[1], cl[2]);
+    } else {
+      EXPECT_NEAR(cl[0], cl[2], 1e-12);  // round-off of the same sums
+    }
+  }
+}

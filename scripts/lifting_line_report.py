@@ -131,8 +131,10 @@ def tip_table(tmp):
     print("The outermost control point lies ~ (pi / 2N)^2 s from the tip node, where the tip's trailing leg")
     print("starts (the joint is 0.15 of a chord going to 0); at alpha the leg leaves the wing plane along the")
     print("free stream, and its velocity at that control point, which enters the section's |V|^2 and angle,")
-    print("grows with N. The deviation grows with alpha (about as alpha^2) and with N; it stays in the last")
-    print("one or two sections and the wing's CL converges (last column).\n")
+    print("grows with N (with the legs laid in the wing plane instead, the deviation stays ~0.3 % at alpha 5")
+    print("and no longer grows with N: docs/lifting-line.md). The deviation grows with alpha (about as")
+    print("alpha^2) and with N; it stays in the last one or two sections and the wing's CL converges (last")
+    print("column).\n")
     print("| alpha deg | N = 20 | N = 40 | N = 80 | N = 160 | next section inboard, N = 160 | CL(160) / CL(80) - 1 |")
     print("|---|---|---|---|---|---|---|")
     for alpha in (0.5, 2.0, 5.0, 10.0):

@@ -285,9 +285,16 @@ TEST(LiftingLine, BadInputIsRefusedWithKeyValueAndRule) {
   EXPECT_NE(err(w + "[model]\nmethod = \"lifting_line\"\n[[flaps]]\nedge = \"leading\"\nhinge = [[0.1, 0], [0.2, 2]]\n")
                 .find("the lifting line takes trailing-edge flaps only"),
             std::string::npos);
-  // Default resolution when [lattice] spanwise is not given.
+  EXPECT_EQ(err(w + "[model]\nmethod = \"lifting_line\"\nlifting_line = \"weissinger\"\n"),
+            "model.lifting_line = \"weissinger\": must be \"goates_hunsaker\" or \"phillips_snyder\"");
+  // Default resolution when [lattice] spanwise is not given; the default
+  // formulation, and the key read in either order with method.
   const Case c = io::parse_case(w + "[model]\nmethod = \"lifting_line\"\n");
   EXPECT_EQ(c.lattice.spanwise, kLiftingLineDefaultSections);
+  EXPECT_EQ(c.lifting_line.formulation, LiftingLineFormulation::goates_hunsaker);
+  EXPECT_EQ(io::parse_case(w + "[model]\nlifting_line = \"phillips_snyder\"\nmethod = \"lifting_line\"\n")
+                .lifting_line.formulation,
+            LiftingLineFormulation::phillips_snyder);
 }
 
 TEST(LiftingLine, PolarTableReproducesTheLinearSectionAndIsRefusedOutsideItsRange) {

@@ -46,6 +46,7 @@ std::pair<CLI::App*, Runner> add_converge(CLI::App& app, const Context&) {
               apply_variant(c, o->variant);
               const auto lattices = vlmfig::parse_lattice_list(o->lattices);
               Output out(o->output);
+              out.refuse_input(o->case_file);
               std::unique_ptr<Output> svg;
               if (!o->svg.empty()) svg = std::make_unique<Output>(o->svg);
               const vlmfig::ConvergenceStudy s = vlmfig::converge(c, lattices);

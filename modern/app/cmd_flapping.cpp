@@ -86,6 +86,7 @@ std::pair<CLI::App*, Runner> add_flapping(CLI::App& app, const Context&) {
               const vlmfig::FlappingOptions opt = vlmfig::read_flapping_file(o->case_file);
               const vlmfig::FlappingResult r = vlmfig::solve_flapping(opt);
               Output out(o->output);
+              out.refuse_input(o->case_file);
               if (!o->svg.empty()) {
                 try {
                   vlmfig::io::write_file_atomic(o->svg, cycle_svg(r, "flapping cycle, A = " +

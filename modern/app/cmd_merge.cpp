@@ -33,6 +33,7 @@ std::pair<CLI::App*, Runner> add_merge(CLI::App& app, const Context&) {
               std::vector<std::pair<std::string, nlohmann::json>> docs;
               for (const auto& f : o->inputs) docs.emplace_back(f, vlmfig::io::read_result_file(f));
               Output out(o->output);
+              for (const auto& f : o->inputs) out.refuse_input(f);
               const auto [r, meta] = vlmfig::io::merge_shards(docs);
               out.commit(o->format == "json"  ? vlmfig::io::write_json_meta(r, meta)
                          : o->format == "csv" ? vlmfig::io::write_csv(r)

@@ -13,7 +13,7 @@ namespace {
 
 struct NamelistOptions {
   std::string case_file, output;
-  std::size_t point = 0;
+  long long point = 0;
 };
 
 std::pair<CLI::App*, Runner> add_namelist(CLI::App& app, const Context&) {
@@ -26,13 +26,14 @@ std::pair<CLI::App*, Runner> add_namelist(CLI::App& app, const Context&) {
             try {
               const vlmfig::Case c = vlmfig::io::read_case_file(o->case_file);
               const auto pts = vlmfig::operating_points(c);
-              if (o->point >= pts.size()) {
-                std::cerr << "vlmfig: --point " << o->point << " out of range (case has " << pts.size()
-                          << " points)\n";
+              if (o->point < 0 || static_cast<unsigned long long>(o->point) >= pts.size()) {
+                std::cerr << "vlmfig: --point " << o->point << " out of range: must be within 0.." << pts.size() - 1
+                          << " (the case has " << pts.size() << " points)\n";
                 return 2;
               }
               Output out(o->output);
-              out.commit(vlmfig::io::write_namelist(c, pts[o->point]));
+              out.refuse_input(o->case_file);
+              out.commit(vlmfig::io::write_namelist(c, pts[static_cast<std::size_t>(o->point)]));
               return 0;
             } catch (const vlmfig::InputError& e) {
               std::cerr << "vlmfig: " << o->case_file << ": " << e.what() << "\n";

@@ -75,22 +75,40 @@ std::string read_bytes(const std::string& path) {
   return ss.str();
 }
 
-// A killed run leaves its unfinished atomic-output temporary FILE.tmp.PID
-// (output.hpp); on resume, delete those whose process is gone.
-void remove_stale_temporaries(const std::string& output) {
-  const std::filesystem::path out(output);
-  const std::filesystem::path dir = out.has_parent_path() ? out.parent_path() : std::filesystem::path(".");
-  const std::string prefix = out.filename().string() + ".tmp.";
+// A killed run leaves its unfinished temporaries (the output's
+// FILE.tmp.PID.RANDOM, the journal's FILE.partial.new.PID.RANDOM: io/files.hpp
+// create_temporary); on resume, delete those whose process is gone.
+void remove_stale_temporaries(const std::string& target, std::string_view tag) {
+  const std::filesystem::path prefix_path(vlmfig::io::temporary_prefix(target, tag));
+  const std::filesystem::path dir = prefix_path.has_parent_path() ? prefix_path.parent_path() : ".";
+  const std::string prefix = prefix_path.filename().string();
   std::error_code ec;
   for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
     if (name.rfind(prefix, 0) != 0) continue;
-    const std::string pid_text = name.substr(prefix.size());
-    if (pid_text.empty() || pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
+    const std::string rest = name.substr(prefix.size());  // PID.RANDOM
+    const auto dot = rest.find('.');
+    const std::string pid_text = rest.substr(0, dot);
+    if (dot == std::string::npos || pid_text.empty() || pid_text.size() > 9 ||
+        pid_text.find_first_not_of("0123456789") != std::string::npos)
+      continue;
     const long pid = std::stol(pid_text);
     if (pid == static_cast<long>(::getpid())) continue;
-    if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) std::filesystem::remove(e.path(), ec);
+    if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH && !e.is_symlink(ec))
+      std::filesystem::remove(e.path(), ec);
   }
+}
+
+// The journal beside OUTPUT: OUTPUT.partial, or, when that name would pass
+// the file system's 255 bytes, the output name cut and its checksum (the
+// same name again on --resume).
+std::string journal_path_for(const std::string& output) {
+  const std::filesystem::path p(output);
+  const std::string name = p.filename().string();
+  if (name.size() + 8 <= 255) return output + ".partial";
+  const std::string sum = vlmfig::io::record_checksum(name).substr(8);  // 16 hex digits
+  const std::string cut = name.substr(0, 255 - 8 - 17) + "." + sum + ".partial";
+  return (p.has_parent_path() ? p.parent_path() / cut : std::filesystem::path(cut)).string();
 }
 
 // Progress on stderr: one rewritten line on a terminal, else (--progress)
@@ -249,7 +267,8 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
   return {run, [o, self, args] {
             return guarded(o->case_file, [&] {
               using vlmfig::io::SweepError;
-              vlmfig::Case c = vlmfig::io::read_case_file(o->case_file);
+              std::string case_bytes;  // read once: a piped case has its bytes only once
+              vlmfig::Case c = vlmfig::io::read_case_file(o->case_file, &case_bytes);
               if (o->variant == "legacy") c.model = vlmfig::model_preset(vlmfig::Variant::legacy);
               if (o->variant == "reference") c.model = vlmfig::model_preset(vlmfig::Variant::reference);
               if (!o->variant.empty()) vlmfig::io::check_case(c);  // e.g. alpha = 0 is valid for reference only
@@ -276,6 +295,7 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
                 throw SweepError("--shard needs --format json (vlmfig merge joins JSON shard outputs; it can "
                                  "write csv or table)");
               Output out(o->output);  // an unwritable path fails here, before any computation
+              out.refuse_input(o->case_file);
               if (o->resume && !out.is_file())
                 throw SweepError("--resume needs -o FILE naming a regular file (the journal is FILE.partial); " +
                                  o->output + " is a device, FIFO or file descriptor, written into without a journal");
@@ -283,7 +303,7 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
 
               const std::size_t total = vlmfig::operating_points(c).size();
               vlmfig::io::ResultMeta meta;
-              meta.case_fingerprint = vlmfig::io::case_fingerprint(read_bytes(o->case_file), c.model.variant,
+              meta.case_fingerprint = vlmfig::io::case_fingerprint(case_bytes, c.model.variant,
                                                                    c.method == vlmfig::Method::lifting_line
                                                                        ? o->solver + "+lifting_line"
                                                                        : o->solver,
@@ -294,15 +314,29 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
               // The journal of completed points (with -o FILE and the modern solver).
               std::vector<vlmfig::PointResult> kept;
               std::unique_ptr<vlmfig::io::JournalWriter> journal;
-              const std::string journal_path = o->output + ".partial";
+              const std::string journal_path = journal_path_for(o->output);
               std::atomic<std::size_t> journalled{0};  // points in the journal (the interrupt note)
               if (out.is_file() && o->solver == "modern") {
                 vlmfig::io::JournalHeader header{meta.case_fingerprint, meta.shard, total};
                 std::string initial = vlmfig::io::journal_header_line(header) + "\n";
-                if (std::filesystem::exists(journal_path)) {
-                  if (!o->resume)
+                bool journal_exists = std::filesystem::exists(journal_path);
+                if (journal_exists && vlmfig::io::journal_in_use(journal_path))
+                  throw SweepError(journal_path + " is being written by another vlmfig run (it holds the lock); "
+                                                  "wait for it, or give another -o");
+                if (journal_exists && !o->resume) {
+                  // A journal with no point (a run stopped before its first)
+                  // keeps nothing: replaced, not in the way.
+                  bool holds_points = true;
+                  try {
+                    holds_points = !vlmfig::io::parse_journal(read_bytes(journal_path), journal_path).points.empty();
+                  } catch (const SweepError&) {
+                  }
+                  if (holds_points)
                     throw SweepError(journal_path + " exists (an interrupted run): pass --resume to continue it, "
                                                     "or delete it to start afresh");
+                  journal_exists = false;
+                }
+                if (journal_exists) {
                   const auto jr = vlmfig::io::parse_journal(read_bytes(journal_path), journal_path);
                   if (jr.header.case_fingerprint != header.case_fingerprint)
                     throw SweepError(journal_path + ": written for case fingerprint " + jr.header.case_fingerprint +
@@ -317,16 +351,21 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
                                      std::to_string(jr.header.total_points) + " points, this run is shard " +
                                      shard_text(meta.shard) + " of " + std::to_string(total) + " points");
                   std::vector<bool> have(total, false);
+                  const auto sweep = vlmfig::operating_points(c);
                   for (const auto& p : jr.points) {
                     if (p.index >= total || (shard && !vlmfig::io::in_shard(p.index, *shard)) || have[p.index])
                       throw SweepError(journal_path + ": point " + std::to_string(p.index) +
                                        " is out of place (beyond the sweep, outside the shard or repeated); "
                                        "delete it to start afresh");
+                    if (const std::string m = vlmfig::io::operating_point_mismatch(p, sweep[p.index]); !m.empty())
+                      throw SweepError(journal_path + ": point " + std::to_string(p.index) + " has " + m +
+                                       " at that index; delete it to start afresh");
                     have[p.index] = true;
                     kept.push_back(p);
                     initial += vlmfig::io::journal_point_line(p) + "\n";
                   }
-                  remove_stale_temporaries(out.target());
+                  remove_stale_temporaries(out.target(), ".tmp");
+                  remove_stale_temporaries(journal_path, ".new");
                   if (!o->quiet)
                     std::cerr << "vlmfig: resuming from " << journal_path << ": " << kept.size()
                               << " points already done"

@@ -86,6 +86,7 @@ std::pair<CLI::App*, Runner> add_trim(CLI::App& app, const Context&) {
               }
               if (!std::isfinite(req.target_CL)) throw vlmfig::InputError("--cl: must be a finite number");
               Output out(o->output);
+              out.refuse_input(o->case_file);
               std::unique_ptr<Output> svg;
               if (!o->svg.empty()) svg = std::make_unique<Output>(o->svg);
               const vlmfig::TrimResult r = vlmfig::trim(c, req);

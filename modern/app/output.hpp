@@ -2,7 +2,8 @@
 //
 // -o PATH is resolved first (symbolic links followed to their target):
 //  - a regular file or a new name: written atomically, to a temporary
-//    TARGET.tmp.PID beside the target and renamed over it, so a killed run
+//    TARGET.tmp.PID.RANDOM beside the target (created exclusively, never
+//    through a planted file or symlink: io/files.hpp create_temporary) and renamed over it, so a killed run
 //    leaves either the old file or the complete new one (an existing file
 //    keeps its permission bits; a symlink keeps pointing at the new file);
 //  - a file descriptor (/dev/stdout, /dev/stderr, /dev/fd/N, /proc/self/fd/N,
@@ -29,6 +30,7 @@
 #include <string>
 
 #include "interrupt.hpp"
+#include "vlmfig/io/files.hpp"
 
 namespace vlmfig::cli {
 
@@ -55,20 +57,7 @@ inline int descriptor_alias(const std::filesystem::path& p) {
 
 inline std::string errno_text(int e) { return std::strerror(e); }
 
-// Writes all of `text` to `fd`; false (errno set) on failure.
-inline bool write_all(int fd, const std::string& text) {
-  std::size_t off = 0;
-  while (off < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + off, text.size() - off);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      if (n == 0) errno = EIO;
-      return false;
-    }
-    off += static_cast<std::size_t>(n);
-  }
-  return true;
-}
+inline bool write_all(int fd, const std::string& text) { return vlmfig::io::write_all(fd, text); }
 
 }  // namespace detail
 
@@ -125,6 +114,18 @@ class Output {
     tmp_.clear();
   }
 
+  // OutputError when the output would replace or write into `input` (the
+  // same file by device and inode, also through symbolic links or another
+  // name): a run must never destroy what it reads.
+  void refuse_input(const std::string& input) const {
+    if (kind_ == Kind::descriptor || target_.empty()) return;
+    struct stat in {}, outst {};
+    if (::stat(input.c_str(), &in) != 0 || ::stat(target_.c_str(), &outst) != 0) return;  // a new name
+    if (in.st_dev == outst.st_dev && in.st_ino == outst.st_ino)
+      throw OutputError("-o " + path_ + " is the input file " + input +
+                        " (the same file: device and inode); refusing to overwrite an input, give another output");
+  }
+
   const std::string& path() const noexcept { return path_; }
   // A regular file (or a new name) written atomically: the only kind of
   // output beside which a sweep journal PATH.partial is kept.
@@ -136,9 +137,11 @@ class Output {
  private:
   void resolve() {
     namespace fs = std::filesystem;
-    fs::path p = fs::absolute(fs::path(path_)).lexically_normal();
+    // Not normalised lexically: "dir/../x" through a symlinked dir is where
+    // the kernel puts it (as for the journal PATH.partial beside it).
+    fs::path p = fs::absolute(fs::path(path_));
     for (int hops = 0; hops < 40; ++hops) {
-      if (const int fd = detail::descriptor_alias(p); fd >= 0) {
+      if (const int fd = detail::descriptor_alias(p.lexically_normal()); fd >= 0) {
         kind_ = Kind::descriptor;
         fd_ = fd;
         return;
@@ -155,7 +158,7 @@ class Output {
         std::error_code ec;
         const fs::path to = fs::read_symlink(p, ec);
         if (ec) throw OutputError("cannot write the output " + path_ + " (" + ec.message() + ")");
-        p = (to.is_absolute() ? to : p.parent_path() / to).lexically_normal();
+        p = to.is_absolute() ? to : p.parent_path() / to;
         continue;
       }
       target_ = p.string();
@@ -173,9 +176,13 @@ class Output {
   }
 
   void open_temporary() {
-    tmp_ = target_ + ".tmp." + std::to_string(::getpid());
-    tmp_fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-    if (tmp_fd_ < 0) {
+    // A new file (O_EXCL|O_NOFOLLOW, a random name): never a file or
+    // symbolic link planted under a guessable name.
+    try {
+      vlmfig::io::TemporaryFile t = vlmfig::io::create_temporary(target_, ".tmp", 0666);
+      tmp_fd_ = t.fd;
+      tmp_ = t.path;
+    } catch (const std::exception&) {
       const int e = errno;
       tmp_.clear();
       throw OutputError("cannot write the output file " + path_ + " (" + detail::errno_text(e) + ")");

@@ -1,7 +1,10 @@
 // io/sweep.cpp
 #include "vlmfig/io/sweep.hpp"
 
+#include "vlmfig/io/files.hpp"
+
 #include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -18,23 +21,13 @@ namespace vlmfig::io {
 
 std::string case_fingerprint(std::string_view case_bytes, Variant variant, std::string_view solver,
                              std::string_view program_version) {
-  // FNV-1a, 64 bit; fields separated by a NUL so that no two inputs collide
-  // by concatenation.
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  auto feed = [&h](std::string_view s) {
-    for (unsigned char ch : s) {
-      h ^= ch;
-      h *= 0x100000001b3ULL;
-    }
-    h *= 0x100000001b3ULL;  // a NUL separator byte (h ^= 0 is a no-op)
-  };
-  feed(case_bytes);
-  feed(to_string(variant));
-  feed(solver);
-  feed(program_version);
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "fnv1a64:%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  // Fields separated by a NUL so that no two inputs collide by concatenation.
+  std::string all;
+  for (std::string_view f : {case_bytes, to_string(variant), solver, program_version}) {
+    all += f;
+    all += '\0';
+  }
+  return record_checksum(all);
 }
 
 ShardSpec parse_shard(std::string_view text) {
@@ -73,10 +66,48 @@ std::string journal_header_line(const JournalHeader& h) {
   return j.dump();
 }
 
+namespace {
+// A point line: {"checksum":"fnv1a64:<16 hex>","point":<point_to_json>};
+// the checksum is of the point's text exactly as written, found at a fixed
+// offset, so no re-serialisation takes part in the check.
+constexpr std::string_view kLineHead = "{\"checksum\":\"";
+constexpr std::size_t kChecksumSize = 24;  // "fnv1a64:" + 16 hex digits
+constexpr std::string_view kLineMid = "\",\"point\":";
+}  // namespace
+
 std::string journal_point_line(const PointResult& p) {
   const nlohmann::json j = point_to_json(p);
   require_finite(j, "result.points[index " + std::to_string(p.index) + "]");
-  return j.dump();
+  const std::string text = j.dump();
+  return std::string(kLineHead) + record_checksum(text) + std::string(kLineMid) + text + "}";
+}
+
+PointResult parse_journal_point_line(const std::string& line) {
+  const std::size_t body = kLineHead.size() + kChecksumSize + kLineMid.size();
+  if (line.size() < body + 2 || line.compare(0, kLineHead.size(), kLineHead) != 0 ||
+      line.compare(kLineHead.size() + kChecksumSize, kLineMid.size(), kLineMid) != 0 || line.back() != '}')
+    throw std::runtime_error("not a {\"checksum\", \"point\"} record");
+  const std::string text = line.substr(body, line.size() - body - 1);
+  const std::string sum = line.substr(kLineHead.size(), kChecksumSize);
+  if (record_checksum(text) != sum)
+    throw std::runtime_error("checksum mismatch: the record was changed after it was written (" + sum +
+                             " recorded, " + record_checksum(text) + " now)");
+  return point_from_json(nlohmann::json::parse(text));
+}
+
+std::string operating_point_mismatch(const PointResult& p, const OperatingPoint& expected) {
+  const OperatingPoint& a = p.point;
+  std::ostringstream os;
+  os.precision(17);
+  auto h = [](const std::optional<double>& v) { return v ? std::to_string(*v) : std::string("free air"); };
+  if (a.alpha_deg != expected.alpha_deg)
+    os << "alpha " << a.alpha_deg << " deg, the sweep has " << expected.alpha_deg << " deg";
+  else if (a.height_over_span.has_value() != expected.height_over_span.has_value() ||
+           (a.height_over_span && *a.height_over_span != *expected.height_over_span))
+    os << "h/b " << h(a.height_over_span) << ", the sweep has " << h(expected.height_over_span);
+  else if (a.flap_deflections_deg != expected.flap_deflections_deg)
+    os << "other flap deflections than the sweep's";
+  return os.str();
 }
 
 Journal parse_journal(const std::string& text, const std::string& source) {
@@ -121,7 +152,7 @@ Journal parse_journal(const std::string& text, const std::string& source) {
   }
   for (std::size_t i = 1; i < lines.size(); ++i) {
     try {
-      jr.points.push_back(point_from_json(nlohmann::json::parse(lines[i])));
+      jr.points.push_back(parse_journal_point_line(lines[i]));
     } catch (const std::exception& e) {
       throw SweepError(source + ": line " + std::to_string(i + 1) + " is damaged (" + e.what() +
                        "); delete the file to start afresh");
@@ -131,7 +162,14 @@ Journal parse_journal(const std::string& text, const std::string& source) {
 }
 
 JournalWriter::JournalWriter(std::string path, const std::string& initial) : path_(std::move(path)) {
-  const std::string tmp = path_ + ".new." + std::to_string(::getpid());
+  TemporaryFile t;
+  try {
+    t = create_temporary(path_, ".new", 0644);  // exclusive: never through a planted file or link
+  } catch (const std::exception& e) {
+    throw SweepError("cannot write the journal " + path_ + " (" + e.what() + ")");
+  }
+  const std::string tmp = t.path;
+  fd_ = t.fd;
   auto fail = [&](const std::string& what) {
     const std::string msg = "cannot write the journal " + path_ + " (" + what + ": " + std::strerror(errno) + ")";
     if (fd_ >= 0) ::close(fd_);
@@ -139,17 +177,20 @@ JournalWriter::JournalWriter(std::string path, const std::string& initial) : pat
     ::unlink(tmp.c_str());
     throw SweepError(msg);
   };
-  fd_ = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd_ < 0) fail("open");
-  std::size_t off = 0;
-  while (off < initial.size()) {
-    const ssize_t n = ::write(fd_, initial.data() + off, initial.size() - off);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) fail("write");
-    off += static_cast<std::size_t>(n);
-  }
+  // The lock (held until the descriptor closes, through the rename) tells
+  // a second run on the same output that this one is writing it.
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) fail("lock");
+  if (!write_all(fd_, initial)) fail("write");
   if (::fsync(fd_) != 0) fail("fsync");
   if (::rename(tmp.c_str(), path_.c_str()) != 0) fail("rename");
+}
+
+bool journal_in_use(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
+  if (fd < 0) return false;
+  const bool busy = ::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  ::close(fd);  // releases the lock taken here, if any
+  return busy;
 }
 
 JournalWriter::~JournalWriter() {
@@ -158,14 +199,8 @@ JournalWriter::~JournalWriter() {
 
 void JournalWriter::append(const std::string& line) {
   if (fd_ < 0) throw SweepError("journal " + path_ + " is closed");
-  const std::string text = line + "\n";
-  std::size_t off = 0;
-  while (off < text.size()) {
-    const ssize_t n = ::write(fd_, text.data() + off, text.size() - off);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw SweepError("writing the journal " + path_ + " failed (" + std::strerror(errno) + ")");
-    off += static_cast<std::size_t>(n);
-  }
+  if (!write_all(fd_, line + "\n"))
+    throw SweepError("writing the journal " + path_ + " failed (" + std::strerror(errno) + ")");
   if (::fdatasync(fd_) != 0)
     throw SweepError("syncing the journal " + path_ + " failed (" + std::strerror(errno) + ")");
 }
@@ -196,9 +231,19 @@ std::pair<Result, ResultMeta> merge_shards(const std::vector<std::pair<std::stri
     if (!meta.shard)
       throw SweepError(name + ": not a shard output (no \"shard\" field; write it with vlmfig run --shard K/N)");
     if (meta.case_fingerprint.empty()) throw SweepError(name + ": no case_fingerprint");
+    // Each shard's points are protected by their checksum (to_json): an
+    // edited value, a moved or added point is refused.
+    if (!doc.contains("points_checksum") || !doc.at("points_checksum").is_string())
+      throw SweepError(name + ": no points_checksum (not written by this vlmfig run --shard)");
+    const std::string sum = record_checksum(doc.at("points").dump());
+    if (doc.at("points_checksum").get<std::string>() != sum)
+      throw SweepError(name + ": points_checksum " + doc.at("points_checksum").get<std::string>() +
+                       " does not match its points (" + sum +
+                       "): the file was changed after vlmfig wrote it; compute the shard again");
     nlohmann::json h = doc;
     h.erase("points");
     h.erase("shard");
+    h.erase("points_checksum");
     if (!first) {
       first = meta.shard;
       fingerprint = meta.case_fingerprint;
@@ -232,17 +277,29 @@ std::pair<Result, ResultMeta> merge_shards(const std::vector<std::pair<std::stri
                          " (each point must come from exactly one shard)");
     }
   }
-  std::vector<std::size_t> missing;
-  for (std::size_t i = 0; i < first->total_points; ++i)
-    if (!points.count(i)) missing.push_back(i);
-  if (!missing.empty()) {
+  // Every index is below total_points and unique, so the points are
+  // complete exactly when there are total_points of them; the first
+  // missing indices are found in the gaps of the sorted map (no loop, and
+  // no allocation, over a total_points that a file may set to 1e12).
+  if (points.size() != first->total_points) {
     std::ostringstream os;
-    os << missing.size() << " of " << first->total_points << " points missing (indices";
-    for (std::size_t k = 0; k < std::min<std::size_t>(missing.size(), 10); ++k) os << " " << missing[k];
-    if (missing.size() > 10) os << " ...";
+    os << first->total_points - points.size() << " of " << first->total_points << " points missing (indices";
+    std::size_t listed = 0, next = 0;
+    auto it = points.begin();
+    while (listed < 10 && next < first->total_points) {
+      if (it != points.end() && it->first == next) {
+        ++it;
+      } else {
+        os << " " << next;
+        ++listed;
+      }
+      ++next;
+    }
+    if (first->total_points - points.size() > listed) os << " ...";
     os << "); missing shards:";
-    for (int k = 1; k <= first->count; ++k)
-      if (!seen_shards.count(k)) os << " " << k << "/" << first->count;
+    listed = 0;
+    for (int k = 1; k <= first->count && listed <= 10; ++k)
+      if (!seen_shards.count(k)) os << (++listed > 10 ? " ..." : " " + std::to_string(k) + "/" + std::to_string(first->count));
     throw SweepError(os.str());
   }
   base.points.clear();

@@ -3,7 +3,12 @@
 
 #include "vlmfig/lifting_line.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cstdio>
 #include <fstream>
 #include <limits>
@@ -544,6 +549,8 @@ void duplicate_key_check(std::string_view text, const toml::parse_error& e) {
 }  // namespace
 
 Case parse_case(std::string_view text, std::string_view source_name) {
+  // A UTF-8 byte-order mark (as some editors write) is not part of the text.
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   toml::table root;
   try {
     const std::string ascii = ascii_for_tomlpp(text);
@@ -597,15 +604,39 @@ void check_case(const Case& c) {
   if (!issues.empty()) throw CaseError(issues.front());
 }
 
-Case read_case_file(const std::filesystem::path& path) {
+std::string read_case_bytes(const std::filesystem::path& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw CaseError("", path.string() + " is a directory, not a case file (give the .toml file in it)");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw CaseError("", "cannot open case file " + path.string());
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_case(ss.str(), path.string());
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw CaseError("", "cannot open case file " + path.string() + " (" + std::strerror(errno) + ")");
+  // Read once (a pipe or FIFO gives its bytes only once) and at most one
+  // byte past the limit (an endless pipe is refused, not read into memory).
+  std::string text;
+  char buf[65536];
+  while (text.size() <= kMaxCaseBytes) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int e = errno;
+      ::close(fd);
+      throw CaseError("", "cannot read case file " + path.string() + " (" + std::strerror(e) + ")");
+    }
+    if (n == 0) break;
+    text.append(buf, static_cast<std::size_t>(n));
+  }
+  ::close(fd);
+  if (text.size() > kMaxCaseBytes)
+    throw CaseError("", "case file " + path.string() + " is over the limit of " + std::to_string(kMaxCaseBytes) +
+                            " bytes (1 MiB; read stopped there)");
+  return text;
+}
+
+Case read_case_file(const std::filesystem::path& path, std::string* bytes) {
+  std::string text = read_case_bytes(path);
+  Case c = parse_case(text, path.string());
+  if (bytes) *bytes = std::move(text);
+  return c;
 }
 
 }  // namespace vlmfig::io

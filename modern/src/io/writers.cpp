@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -81,6 +82,17 @@ nlohmann::json point_to_json(const PointResult& p) {
   return o;
 }
 
+std::string record_checksum(std::string_view bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char ch : bytes) {
+    h ^= ch;
+    h *= 0x100000001b3ULL;
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "fnv1a64:%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
 nlohmann::json to_json(const Result& r) { return to_json(r, ResultMeta{}); }
 
 nlohmann::json to_json(const Result& r, const ResultMeta& meta) {
@@ -108,6 +120,7 @@ nlohmann::json to_json(const Result& r, const ResultMeta& meta) {
   j["rcond_thresholds"] = {{"warn_below", kRcondWarnBelow}, {"error_below", DenseSolver::kMinRcond}};
   json pts = json::array();
   for (const PointResult& p : r.points) pts.push_back(point_to_json(p));
+  if (meta.shard) j["points_checksum"] = record_checksum(pts.dump());
   j["points"] = pts;
   return j;
 }

@@ -8,11 +8,31 @@
 // special files (FIFO, device, fd link).
 #pragma once
 
+#include <sys/types.h>
+
 #include <filesystem>
 #include <string>
 #include <string_view>
 
 namespace vlmfig::io {
+
+// A new file created for writing beside `target`, never an existing one:
+// TARGETNAME + tag + "." + PID + "." + 8 random characters, opened with
+// O_CREAT|O_EXCL|O_NOFOLLOW (a planted file or symbolic link under that name
+// is never written through; another name is tried). TARGETNAME is cut so
+// that the name stays within 255 bytes (NAME_MAX), so a legal target name
+// always has a temporary. Throws std::runtime_error naming the target and
+// errno's reason.
+struct TemporaryFile {
+  int fd = -1;
+  std::string path;
+};
+TemporaryFile create_temporary(const std::string& target, std::string_view tag, mode_t mode);
+// Writes all of `text` to `fd` (EINTR retried); false, errno set, on failure.
+bool write_all(int fd, std::string_view text);
+// The part of every create_temporary(target, tag, ...) name before the PID
+// (the directory included): for removing the temporaries of killed runs.
+std::string temporary_prefix(const std::string& target, std::string_view tag);
 
 // Writes `text` to `path` through a temporary file in the same directory
 // and a rename (no partial file on failure). Throws std::runtime_error

@@ -28,7 +28,7 @@
 
 namespace vlmfig::io {
 
-inline constexpr const char* kJournalSchema = "vlmfig-journal/1";
+inline constexpr const char* kJournalSchema = "vlmfig-journal/2";
 
 // Bad sharding, merge or journal input (the CLI exits with 2).
 class SweepError : public std::runtime_error {
@@ -67,10 +67,21 @@ struct Journal {
 std::string journal_header_line(const JournalHeader& h);
 // Throws NonFiniteError for a point holding NaN or Inf.
 std::string journal_point_line(const PointResult& p);
+// A point line back; std::runtime_error when it is not such a record or its
+// checksum does not match its text.
+PointResult parse_journal_point_line(const std::string& line);
+// "" when the point's operating point (alpha, h/b, flaps) is exactly
+// `expected` (the sweep point of its index), else what differs.
+std::string operating_point_mismatch(const PointResult& p, const OperatingPoint& expected);
 // Throws SweepError (`source` names the file in the message).
 Journal parse_journal(const std::string& text, const std::string& source);
 
-// Appends lines to a journal file, each followed by fsync.
+// True when another process holds the lock of the journal at `path` (a
+// JournalWriter keeps an exclusive flock on its file while it runs).
+bool journal_in_use(const std::string& path);
+
+// Appends lines to a journal file, each followed by fsync; holds an
+// exclusive flock on it (journal_in_use).
 class JournalWriter {
  public:
   // Writes `initial` (the header and any points kept from a previous run)

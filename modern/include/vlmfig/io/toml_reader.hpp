@@ -25,7 +25,12 @@ class CaseError : public std::runtime_error {
 
 // Parses and validates (validate()); throws CaseError on the first problem.
 Case parse_case(std::string_view toml_text, std::string_view source_name = "<string>");
-Case read_case_file(const std::filesystem::path& path);
+// Reads the file once (a pipe, FIFO or /dev/stdin gives its bytes only
+// once), at most 1 MiB: `bytes`, if given, receives exactly the bytes parsed
+// (the case fingerprint is computed from them).
+Case read_case_file(const std::filesystem::path& path, std::string* bytes = nullptr);
+// The bytes of a case file, read once and at most 1 MiB (CaseError beyond).
+std::string read_case_bytes(const std::filesystem::path& path);
 
 // validate() again, throwing CaseError ("key = value: rule") on the first
 // issue: for callers that change a case after reading it (e.g. the CLI's

@@ -12,6 +12,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "vlmfig/analysis.hpp"
 
@@ -46,6 +47,13 @@ struct ResultMeta {
   std::string title = {};          // the case's title; "" = not written (= {}: aggregates without it need no initializer)
 };
 
+// "fnv1a64:<16 hex digits>": FNV-1a (64 bit) of `bytes`. Guards records
+// against accidental change (an edit, a torn copy), not against forgery.
+std::string record_checksum(std::string_view bytes);
+
+// A shard's output (meta.shard set) carries "points_checksum", the
+// record_checksum of its "points" array as compact JSON; vlmfig merge
+// checks it.
 nlohmann::json to_json(const Result& r);
 nlohmann::json to_json(const Result& r, const ResultMeta& meta);
 nlohmann::json point_to_json(const PointResult& p);

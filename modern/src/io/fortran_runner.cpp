@@ -1,7 +1,17 @@
 // io/fortran_runner.cpp - `--solver fortran` plumbing.
 #include "vlmfig/io/fortran_runner.hpp"
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -50,10 +60,86 @@ double number(const std::map<std::string, std::string>& kv, const std::string& k
   }
 }
 
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
-  return q + "'";
+// The child being waited for and the first SIGINT/SIGTERM seen meanwhile.
+// The handler only forwards the signal (kill is async-signal-safe); the
+// waiting thread cleans up and re-raises it.
+std::atomic<pid_t> g_child{0};
+std::atomic<int> g_signal{0};
+
+void forward_signal(int sig) {
+  int none = 0;
+  (void)g_signal.compare_exchange_strong(none, sig);
+  const pid_t child = g_child.load();
+  if (child > 0) ::kill(child, sig);
+}
+
+// SIGINT and SIGTERM forwarded to the child while the port runs (a signal
+// the caller ignores, e.g. under nohup, stays ignored); the old handlers
+// are restored by the destructor.
+class SignalForwarding {
+ public:
+  SignalForwarding() {
+    g_signal.store(0);
+    struct sigaction sa {};
+    sa.sa_handler = forward_signal;
+    sigemptyset(&sa.sa_mask);
+    for (int k = 0; k < 2; ++k) {
+      const int sig = k == 0 ? SIGINT : SIGTERM;
+      installed_[k] = ::sigaction(sig, nullptr, &old_[k]) == 0 && old_[k].sa_handler != SIG_IGN &&
+                      ::sigaction(sig, &sa, nullptr) == 0;
+    }
+  }
+  SignalForwarding(const SignalForwarding&) = delete;
+  SignalForwarding& operator=(const SignalForwarding&) = delete;
+  ~SignalForwarding() { restore(); }
+  void restore() noexcept {
+    for (int k = 0; k < 2; ++k)
+      if (installed_[k]) ::sigaction(k == 0 ? SIGINT : SIGTERM, &old_[k], nullptr);
+    installed_[0] = installed_[1] = false;
+  }
+
+ private:
+  struct sigaction old_[2] {};
+  bool installed_[2] = {false, false};
+};
+
+// Runs `exe nml res` in `dir` (fork and exec, no shell), stdout to
+// /dev/null and stderr to `err`; the wait status, or -1 when it could not
+// be started.
+int run_child(const std::filesystem::path& exe, const std::filesystem::path& nml, const std::filesystem::path& res,
+              const std::filesystem::path& dir, const std::filesystem::path& err) {
+  const std::string e = exe.string(), n = nml.string(), r = res.string(), d = dir.string(), ef = err.string();
+  char* argv[] = {const_cast<char*>(e.c_str()), const_cast<char*>(n.c_str()), const_cast<char*>(r.c_str()), nullptr};
+  const pid_t pid = ::fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {  // the child: async-signal-safe calls only, until exec
+    struct sigaction dfl {};
+    dfl.sa_handler = SIG_DFL;
+    sigemptyset(&dfl.sa_mask);
+    for (int sig : {SIGINT, SIGTERM}) {
+      struct sigaction cur {};
+      if (::sigaction(sig, nullptr, &cur) == 0 && cur.sa_handler != SIG_IGN) ::sigaction(sig, &dfl, nullptr);
+    }
+    const int out = ::open("/dev/null", O_WRONLY);
+    const int errfd = ::open(ef.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW, 0600);
+    if (out < 0 || errfd < 0 || ::chdir(d.c_str()) != 0 || ::dup2(out, 1) < 0 || ::dup2(errfd, 2) < 0) ::_exit(127);
+    ::execv(e.c_str(), argv);
+    ::_exit(127);
+  }
+  g_child.store(pid);
+  if (const int sig = g_signal.load()) ::kill(pid, sig);  // arrived between fork and the store
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  g_child.store(0);
+  return status;
+}
+
+std::string describe_status(int status) {
+  if (status == -1) return "could not be started";
+  if (WIFEXITED(status)) return "exit status " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return "killed by signal " + std::to_string(WTERMSIG(status));
+  return "wait status " + std::to_string(status);
 }
 }  // namespace
 
@@ -90,8 +176,15 @@ Result run_fortran(const Case& c, const std::filesystem::path& exe) {
   r.reference_chord = c.reference.chord.value_or(cr);
   r.moment_x = c.reference.moment_x;
   std::random_device rd;
-  const auto tmp = std::filesystem::temp_directory_path() / ("vlmfig-" + std::to_string(rd()) + std::to_string(rd()));
-  std::filesystem::create_directories(tmp);
+  std::filesystem::path tmp;
+  for (int attempt = 0;; ++attempt) {  // a new directory of our own (mode 0700), never an existing one
+    tmp = std::filesystem::temp_directory_path() / ("vlmfig-" + std::to_string(rd()) + std::to_string(rd()));
+    if (::mkdir(tmp.c_str(), 0700) == 0) break;
+    if (errno != EEXIST || attempt > 100)
+      throw std::runtime_error("--solver fortran: cannot create a directory in " +
+                               std::filesystem::temp_directory_path().string() + " (" + std::strerror(errno) + ")");
+  }
+  SignalForwarding forwarding;
   try {
     for (const OperatingPoint& op : operating_points(c)) {
       const auto nml = tmp / "case.nml";
@@ -108,16 +201,22 @@ Result run_fortran(const Case& c, const std::filesystem::path& exe) {
         std::ofstream out(nml);
         out << text;
       }
-      const std::string cmd = "cd " + shell_quote(tmp.string()) + " && " + shell_quote(exe.string()) + " " +
-                              shell_quote(nml.string()) + " " + shell_quote(res.string()) + " >/dev/null 2>" +
-                              shell_quote(err.string());
-      const int rc = std::system(cmd.c_str());
+      const int status = run_child(exe, nml, res, tmp, err);
+      if (const int sig = g_signal.load()) {
+        // Interrupted: no temporary directory left, then the signal's own
+        // action (the CLI prints what was kept and exits 128 + signal).
+        std::error_code ec;
+        std::filesystem::remove_all(tmp, ec);
+        forwarding.restore();
+        ::raise(sig);
+        throw std::runtime_error(std::string("interrupted (") + (sig == SIGINT ? "SIGINT" : "SIGTERM") + ")");
+      }
       std::ifstream rin(res);
-      if (rc != 0 || !rin) {
+      if (status != 0 || !rin) {
         std::ifstream ein(err);
         std::stringstream es;
         es << ein.rdbuf();
-        throw std::runtime_error("vlmfig-legacy failed (status " + std::to_string(rc) + "): " + es.str());
+        throw std::runtime_error("vlmfig-legacy failed (" + describe_status(status) + "): " + es.str());
       }
       std::stringstream ss;
       ss << rin.rdbuf();

@@ -2,6 +2,7 @@
 #include "vlmfig/solver.hpp"
 
 #include "huge_pages.hpp"
+#include "vlmfig/parallel.hpp"
 
 #include <atomic>
 #include <cmath>
@@ -15,8 +16,6 @@ extern "C" {
 void dgetrf_(const int* m, const int* n, double* a, const int* lda, int* ipiv, int* info);
 void dgetrs_(const char* trans, const int* n, const int* nrhs, const double* a, const int* lda, const int* ipiv,
              double* b, const int* ldb, int* info, std::size_t trans_len);
-void dgecon_(const char* norm, const int* n, const double* a, const int* lda, const double* anorm, double* rcond,
-             double* work, int* iwork, int* info, std::size_t norm_len);
 // OpenBLAS only; weak, so that another provider links too (null then).
 char* openblas_get_config() __attribute__((weak));
 char* openblas_get_corename() __attribute__((weak));
@@ -27,6 +26,69 @@ namespace vlmfig {
 
 namespace {
 std::atomic<bool> g_lapack_lu{true};
+
+#ifdef VLMFIG_HAVE_LAPACK
+// dgecon's 1-norm estimate (LAPACK 3.11 dgecon + dlacn2: Hager's method
+// with Higham's refinements, at most 5 iterations, and the alternating-sign
+// test vector) of rcond = 1 / (|A|_1 |A^-1|_1) from dgetrf's factors L U,
+// step for step, with the triangular solves done by Eigen. OpenBLAS's own
+// dgecon rounds differently with the thread count OpenBLAS was started
+// with (OPENBLAS_NUM_THREADS, even after openblas_set_num_threads(1)):
+// measured at 400 panels, rcond differed in its last digits between 1 and
+// 2; Eigen's triangular solves of one vector use no threads. The row
+// permutation does not change the 1-norm of the inverse (dgecon ignores it).
+double lu_rcond_1norm(const Eigen::MatrixXd& lu, double anorm) {
+  const Eigen::Index n = lu.rows();
+  if (n == 0 || !(anorm > 0.0)) return 0.0;
+  auto solve = [&lu](Eigen::VectorXd& x, bool transposed) {  // x := (LU)^-1 x or (LU)^-T x
+    if (!transposed) {
+      lu.triangularView<Eigen::UnitLower>().solveInPlace(x);
+      lu.triangularView<Eigen::Upper>().solveInPlace(x);
+    } else {
+      lu.transpose().triangularView<Eigen::Lower>().solveInPlace(x);
+      lu.transpose().triangularView<Eigen::UnitUpper>().solveInPlace(x);
+    }
+  };
+  auto sign = [](double v) { return v >= 0.0 ? 1.0 : -1.0; };
+  auto idamax = [](const Eigen::VectorXd& x) {  // first index of the largest |x_i|
+    Eigen::Index j = 0;
+    for (Eigen::Index i = 1; i < x.size(); ++i)
+      if (std::fabs(x(i)) > std::fabs(x(j))) j = i;
+    return j;
+  };
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(n, 1.0 / static_cast<double>(n));
+  solve(x, false);
+  double est = x.cwiseAbs().sum();
+  if (n > 1) {
+    Eigen::VectorXd xs = x.unaryExpr(sign);
+    x = xs;
+    solve(x, true);
+    Eigen::Index j = idamax(x);
+    for (int iter = 2;; ++iter) {
+      x.setZero();
+      x(j) = 1.0;
+      solve(x, false);
+      const double estold = est;
+      est = x.cwiseAbs().sum();
+      bool repeated = true;
+      for (Eigen::Index i = 0; i < n && repeated; ++i) repeated = sign(x(i)) == xs(i);
+      if (repeated || est <= estold) break;  // converged, or cycling
+      xs = x.unaryExpr(sign);
+      x = xs;
+      solve(x, true);
+      const Eigen::Index jlast = j;
+      j = idamax(x);
+      if (!(x(jlast) != std::fabs(x(j)) && iter < 5)) break;
+    }
+    // Higham's alternating-sign vector guards against an underestimate.
+    for (Eigen::Index i = 0; i < n; ++i)
+      x(i) = (i % 2 == 0 ? 1.0 : -1.0) * (1.0 + static_cast<double>(i) / static_cast<double>(n - 1));
+    solve(x, false);
+    est = std::max(est, 2.0 * (x.cwiseAbs().sum() / static_cast<double>(3 * n)));
+  }
+  return est > 0.0 ? (1.0 / est) / anorm : 0.0;
+}
+#endif
 }  // namespace
 
 bool lapack_lu_available() noexcept {
@@ -57,6 +119,7 @@ std::string lapack_provider() {
 }
 
 SolveStatus DenseSolver::factorize(const Eigen::MatrixXd& a, bool equilibrate, LuBackend backend) {
+  pin_library_threads();  // the factors must not depend on a thread count (parallel.hpp)
   ok_ = false;
   SolveStatus st;
   if (a.rows() != a.cols() || a.rows() == 0) {
@@ -114,7 +177,7 @@ SolveStatus DenseSolver::factorize(const Eigen::MatrixXd& a, bool equilibrate, L
       lapack_lu_ = a;
     }
     const int n = static_cast<int>(n_);
-    // 1-norm of the matrix factorised, for dgecon.
+    // 1-norm of the matrix factorised, for the condition estimate.
     const double anorm = lapack_lu_.cwiseAbs().colwise().sum().maxCoeff();
     ipiv_.assign(static_cast<std::size_t>(n), 0);
     int info = 0;
@@ -127,15 +190,7 @@ SolveStatus DenseSolver::factorize(const Eigen::MatrixXd& a, bool equilibrate, L
       st.message = "LAPACK dgetrf rejected argument " + std::to_string(-info);
       return st;
     }
-    std::vector<double> work(4 * static_cast<std::size_t>(n));
-    std::vector<int> iwork(static_cast<std::size_t>(n));
-    double rc = 0.0;
-    dgecon_("1", &n, lapack_lu_.data(), &n, &anorm, &rc, work.data(), iwork.data(), &info, 1);
-    if (info != 0) {
-      st.message = "LAPACK dgecon failed (info " + std::to_string(info) + ")";
-      return st;
-    }
-    st.rcond = rcond_ = rc;
+    st.rcond = rcond_ = lu_rcond_1norm(lapack_lu_, anorm);
 #endif
   }
   if (!(st.rcond >= kMinRcond)) {

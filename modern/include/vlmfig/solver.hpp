@@ -4,7 +4,8 @@
 // of two LU back-ends, both Gaussian elimination with partial (row) pivoting:
 //   LuBackend::eigen   Eigen's PartialPivLU: portable, always built; the
 //                      legacy variant's (its numerics are the 1990 code's).
-//   LuBackend::lapack  LAPACK dgetrf / dgetrs / dgecon of the library the
+//   LuBackend::lapack  LAPACK dgetrf / dgetrs (rcond: dgecon's estimator,
+//                      run on their factors in solver.cpp) of the library the
 //                      build found (OpenBLAS when installed, else the
 //                      system's liblapack; docs/performance.md): the
 //                      reference variant's default when built

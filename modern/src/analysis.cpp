@@ -156,6 +156,27 @@ ImageSet ground_images(const OperatingPoint& op, const PlanformGeometry& g, cons
         << h_min / g.span;
     throw InputError(msg.str());
   }
+  // The lattice must resolve the ground: the lowest point of the wing is
+  // `clearance` above it and its image 2 clearance below that point. A
+  // vortex lattice samples the image's near field only at its control
+  // points; when that distance is a small fraction of the panel chord
+  // (1/nchord root chords at the root) the discrete image is not resolved
+  // and the answer is meaningless (reference 10 x 10 at alpha 2: CL 0.37 at
+  // h/b 0.007, -0.12 at 0.003, -97 at 1e-6). Refused below a quarter of a
+  // panel chord, naming the lattice that resolves it (distance >= a panel).
+  const double clearance = *op.height_over_span * g.span - h_min, panel = 1.0 / std::max(1, lat.nchord);
+  if (2.0 * clearance < 0.25 * panel) {
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << "flight.height_over_span = " << *op.height_over_span << " at alpha = " << op.alpha_deg
+        << " deg: the wing's lowest point is " << clearance << " root chords above the ground, its image "
+        << 2.0 * clearance << " below it, under a quarter of a panel chord (1/lattice.chordwise = " << panel
+        << "): lattice.chordwise = " << lat.nchord << " cannot resolve the ground there; ";
+    const double resolving = std::ceil(1.0 / (2.0 * clearance));
+    if (resolving <= 1e6) msg << "lattice.chordwise >= " << static_cast<long long>(resolving) << " does, or ";
+    msg << "h/b >= " << (h_min + 0.125 * panel) / g.span << " with this lattice";
+    throw InputError(msg.str());
+  }
   // GEOM: HOVB = HOVB*BCROP (height at the root TE), SECDIS = HOVB/sin a.
   images.ground = make_ground_plane(*op.height_over_span * g.span, alpha, m.exact_ground_image);
   return images;

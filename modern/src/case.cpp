@@ -11,7 +11,10 @@
 #include <functional>
 #include <numbers>
 #include <sstream>
+#include <sys/resource.h>
 #include <unistd.h>
+
+#include <fstream>
 
 namespace vlmfig {
 
@@ -46,6 +49,43 @@ bool finite(double v) { return std::isfinite(v); }
 double physical_memory_bytes() {
   const long pages = ::sysconf(_SC_PHYS_PAGES), size = ::sysconf(_SC_PAGE_SIZE);
   return pages > 0 && size > 0 ? static_cast<double>(pages) * static_cast<double>(size) : 0.0;
+}
+
+// The memory this process may really use: the least of the machine's
+// memory, the address-space and data rlimits (ulimit -v, -d) and the
+// cgroup's memory.max (v2) or memory.limit_in_bytes (v1); `what` names it,
+// as "this machine's" or "the ... limit of".
+double memory_limit_bytes(std::string& what) {
+  double have = physical_memory_bytes();
+  what = "this machine's";
+  for (const auto& [res, name] : {std::pair{RLIMIT_AS, "the address-space limit (ulimit -v) of"},
+                                  std::pair{RLIMIT_DATA, "the data-segment limit (ulimit -d) of"}}) {
+    struct rlimit rl {};
+    if (::getrlimit(res, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY &&
+        (have <= 0.0 || static_cast<double>(rl.rlim_cur) < have)) {
+      have = static_cast<double>(rl.rlim_cur);
+      what = name;
+    }
+  }
+  std::ifstream groups("/proc/self/cgroup");
+  std::string line;
+  while (std::getline(groups, line)) {
+    const auto first = line.find(':'), second = line.find(':', first + 1);
+    if (first == std::string::npos || second == std::string::npos) continue;
+    const std::string controllers = line.substr(first + 1, second - first - 1), path = line.substr(second + 1);
+    std::string file;
+    if (line.compare(0, 2, "0:") == 0 && controllers.empty()) file = "/sys/fs/cgroup" + path + "/memory.max";
+    else if (controllers.find("memory") != std::string::npos)
+      file = "/sys/fs/cgroup/memory" + path + "/memory.limit_in_bytes";
+    if (file.empty()) continue;
+    std::ifstream in(file);
+    double v = 0.0;
+    if (in >> v && v > 0.0 && (have <= 0.0 || v < have)) {  // "max" reads as no number: no limit
+      have = v;
+      what = "the cgroup's memory limit of";
+    }
+  }
+  return have;
 }
 
 std::string idx(const std::string& key, std::size_t i) {
@@ -326,18 +366,37 @@ std::vector<ValidationIssue> validate(const Case& c) {
     // the kept wing-on-wing block are three N x N doubles.
     const double n = static_cast<double>(c.lattice.chordwise) * static_cast<double>(c.lattice.spanwise);
     const double need = 3.0 * 8.0 * n * n;
-    const double have = physical_memory_bytes();
+    std::string what;
+    const double have = memory_limit_bytes(what);
     if (have > 0.0 && need > 0.8 * have) {
       std::ostringstream m;
       m.precision(3);
       m << "with spanwise = " << c.lattice.spanwise << ", N = " << n << " panels need about "
-        << need / 1073741824.0 << " GiB for the influence matrices (3 N^2 doubles); the limit is 80% of this "
-        << "machine's " << have / 1073741824.0 << " GiB: use a coarser lattice";
+        << need / 1073741824.0 << " GiB for the influence matrices (3 N^2 doubles); the limit is 80% of "
+        << what << " " << have / 1073741824.0 << " GiB: use a coarser lattice";
       bad("lattice.chordwise", num(static_cast<long long>(c.lattice.chordwise)), m.str());
     }
   }
 
   if (c.wake.nodes < 1) bad("wake.nodes", num(static_cast<long long>(c.wake.nodes)), "must be >= 1");
+  if (c.wake.nodes >= 1 && c.lattice.spanwise >= 1) {
+    // Refuse before allocating: 2 sides x (spanwise + 1) trailing lines x
+    // (nodes + 1) nodes, each held as about 8 three-vectors (position,
+    // induced velocity, the relaxation's previous and next positions, the
+    // segment kernels' copies): 192 bytes a node.
+    const double nodes = 2.0 * (c.lattice.spanwise + 1.0) * (c.wake.nodes + 1.0);
+    const double need = 192.0 * nodes;
+    std::string what;
+    const double have = memory_limit_bytes(what);
+    if (have > 0.0 && need > 0.8 * have) {
+      std::ostringstream m;
+      m.precision(3);
+      m << "with spanwise = " << c.lattice.spanwise << ", " << nodes << " wake nodes need about "
+        << need / 1073741824.0 << " GiB; the limit is 80% of " << what << " " << have / 1073741824.0
+        << " GiB: use fewer nodes (the default is 10)";
+      bad("wake.nodes", num(static_cast<long long>(c.wake.nodes)), m.str());
+    }
+  }
   if (c.wake.node_spacing && (!(*c.wake.node_spacing > 0.0) || !finite(*c.wake.node_spacing)))
     bad("wake.node_spacing", num(*c.wake.node_spacing), "must be finite and > 0");
   if (!(c.wake.tolerance_deg > 0.0) || !finite(c.wake.tolerance_deg))
@@ -406,6 +465,38 @@ std::vector<ValidationIssue> validate(const Case& c) {
       const double d = fl.deflection_deg[i];
       if (!finite(d) || std::fabs(d) > kMaxFlapDeg)
         bad(idx(key + ".deflection_deg", i), num(d), "must be within [-60, 60] degrees");
+    }
+  }
+  {
+    // The sweep is the product of its lists (operating_points): refuse
+    // before it is formed. Each point's result holds about 1 KiB plus its
+    // strips (spanwise x 2 sides x 12 doubles); the largest list is named.
+    double points = static_cast<double>(c.flight.alpha_deg.size()) *
+                    static_cast<double>(std::max<std::size_t>(1, c.flight.height_over_span.size()));
+    std::string key = "flight.alpha_deg";
+    std::size_t longest = c.flight.alpha_deg.size();
+    if (c.flight.height_over_span.size() > longest) {
+      key = "flight.height_over_span";
+      longest = c.flight.height_over_span.size();
+    }
+    for (std::size_t f = 0; f < c.flaps.size(); ++f) {
+      points *= static_cast<double>(std::max<std::size_t>(1, c.flaps[f].deflection_deg.size()));
+      if (c.flaps[f].deflection_deg.size() > longest) {
+        key = "flaps[" + std::to_string(f) + "].deflection_deg";
+        longest = c.flaps[f].deflection_deg.size();
+      }
+    }
+    const double need = points * (1024.0 + 192.0 * std::max(1, c.lattice.spanwise));
+    std::string what;
+    const double have = memory_limit_bytes(what);
+    if (have > 0.0 && need > 0.8 * have) {
+      std::ostringstream m;
+      m.precision(3);
+      m << "the sweep (the product of flight.alpha_deg, flight.height_over_span and every flap's deflection_deg) "
+        << "has " << points << " points, whose results need about " << need / 1073741824.0
+        << " GiB; the limit is 80% of " << what << " " << have / 1073741824.0
+        << " GiB: split the sweep into several cases";
+      bad(key, "(" + std::to_string(longest) + " values)", m.str());
     }
   }
   if (planform_keys_ok) {

@@ -49,9 +49,10 @@ C
       CALL LIMIT('NCHORD',NCHORD,1,10,'XCP(10,10) IN BLOK.FOR')
       CALL LIMIT('NSPAN',NSPAN,1,9,'COSUMX(20,10): NSPAN+1 LINES')
       CALL LIMIT('NWAKE',NWAKE,1,19,'XWVLLF(20,10): NWAKE+1 NODES')
-      IF (.NOT. (WAKDEL .GT. 0.0D0)) THEN
+      IF (.NOT. (WAKDEL .GT. 0.0D0 .AND. WAKDEL .LE. HUGE(WAKDEL)))
+     1 THEN
         WRITE(0,'(A,ES12.4,A)') 'vlmfig-legacy: WAKDEL = ',WAKDEL,
-     1   ' must be > 0 (wake node spacing)'
+     1   ' must be finite and > 0 (wake node spacing)'
         ERROR STOP 2
       END IF
       RETURN
@@ -168,6 +169,133 @@ C     TOUCHED, THE OTHERS STAY ZERO AS IN THE LISTED BUILD
       TFLSWE(J)=(PI/180.)*TFLSWE(J)
       DELTE(J)=(PI/180.)*DELTE(J)
    40 CONTINUE
+      CALL NMLCHK
+      RETURN
+      END
+C
+C     NMLCHK -- WHAT THE RESTORED ROUTINES TAKE FOR GRANTED, CHECKED ON
+C     THE CONVERTED INPUT (RADIANS) BEFORE ANY COMPUTATION, EXIT CODE 2
+C     WITH THE NAME, THE VALUE AND THE RULE (ISSUE 26; EACH REFUSAL IS
+C     A ROW OF REPORTS/ROBUSTNESS.MD).  THE SEMI-SPAN IS GEOM'S
+C     (BCROP/2 = (CO(LEEDS)+CN-CT)*TAN(SWEEP(LEEDS)), CO(I+1) FROM THE
+C     CRANKS), COMPUTED HERE ON COPIES: GEOM ITSELF IS UNCHANGED.
+      SUBROUTINE NMLCHK
+      IMPLICIT DOUBLE PRECISION (A-H,O-Z)
+      INCLUDE 'BLOK.FOR'
+      DOUBLE PRECISION COJ
+      CALL RANGE('CBAR',CBAR,0.0D0,.FALSE.,HUGE(CBAR),.TRUE.,
+     1 'must be finite and > 0 (reference chord: CM divides by it)')
+      CALL RANGE('DI',DI*180.D0/PI,-90.D0,.FALSE.,90.D0,.FALSE.,
+     1 'deg must be within (-90, 90) (GEOM divides by COS(DI))')
+      CALL RANGE('CT',CT,0.0D0,.TRUE.,HUGE(CT),.TRUE.,
+     1 'must be finite and >= 0 (tip chord, root chords)')
+      CALL RANGE('CN',CN,0.0D0,.TRUE.,HUGE(CN),.TRUE.,
+     1 'must be finite and >= 0 (notch chord, root chords)')
+      CALL RANGE('CMOM',CMOM,-HUGE(CMOM),.TRUE.,HUGE(CMOM),.TRUE.,
+     1 'must be finite (moment reference x)')
+      DO 50 J=1,LEEDS
+      IF (.NOT. (SWEEP(J) .GT. 0.0D0 .AND. SWEEP(J) .LT. PI/2.0D0))
+     1 THEN
+        WRITE(0,'(A,I0,A,ES12.4,A)') 'vlmfig-legacy: SWEEP(',J,') = ',
+     1   90.D0-SWEEP(J)*180.D0/PI,
+     2   ' deg must be within (0, 90) (GEOM divides by TAN of it)'
+        ERROR STOP 2
+      END IF
+   50 CONTINUE
+      COJ=CO(1)
+      DO 60 J=1,LEEDS-1
+      IF (.NOT. (CRAN(J) .GT. 0.0D0 .AND. CRAN(J) .LE. HUGE(COJ)) .OR.
+     1 (J .GT. 1 .AND. .NOT. (CRAN(J) .GT. CRAN(MAX(J-1,1))))) THEN
+        WRITE(0,'(A,I0,A,ES12.4,A,I0,A)') 'vlmfig-legacy: CRAN(',J,
+     1   ') = ',CRAN(J),' must be > 0 and increasing: LEEDS = ',
+     2   LEEDS,' segments need LEEDS-1 crank stations'
+        ERROR STOP 2
+      END IF
+      COJ=COJ-(1.0D0/DTAN(SWEEP(J))-1.0D0/DTAN(SWEEP(J+1)))*CRAN(J)
+   60 CONTINUE
+      SEMI=(COJ+CN-CT)*DTAN(SWEEP(LEEDS))
+      IF (.NOT. (SEMI .GT. 0.0D0 .AND. SEMI .LE. HUGE(SEMI))) THEN
+        WRITE(0,'(A,ES12.4,A,ES12.4,A)') 'vlmfig-legacy: CT = ',CT,
+     1   ' leaves no wing: semi-span (CO(LEEDS)+CN-CT)*TAN(SWEEP) = ',
+     2   SEMI,' must be > 0'
+        ERROR STOP 2
+      END IF
+      DO 65 J=1,LEEDS-1
+      IF (.NOT. (CRAN(J) .LT. SEMI)) THEN
+        WRITE(0,'(A,I0,A,ES12.4,A,ES12.4,A)') 'vlmfig-legacy: CRAN(',
+     1   J,') = ',CRAN(J),' must lie inboard of the tip (semi-span ',
+     2   SEMI,')'
+        ERROR STOP 2
+      END IF
+   65 CONTINUE
+      IF (NLEFL .GE. 1) THEN
+        CALL IRANGE('NUMEDGL',0,NUMEDGL,1,NLEFL,
+     1   'the LE flap with the outermost edge, 1..NLEFL')
+        CALL IRANGE('ILIGN',0,ILIGN,0,1,'a flag')
+      END IF
+      DO 70 J=1,NLEFL
+      CALL IRANGE('IDFLECT',J,IDFLECT(J),0,1,'a flag')
+      CALL SPANY('FLINY',J,FLINY(J),'FOUTY',FOUTY(J),SEMI)
+   70 CONTINUE
+      DO 80 J=1,NTEFL
+      CALL IRANGE('ITEFLEC',J,ITEFLEC(J),0,1,'a flag')
+      CALL IRANGE('ILINTI',J,ILINTI(J),0,1,'a flag')
+      CALL IRANGE('ILINTO',J,ILINTO(J),0,1,'a flag')
+      CALL SPANY('TFINY',J,TFINY(J),'TOUTY',TOUTY(J),SEMI)
+   80 CONTINUE
+      RETURN
+      END
+C
+C     RANGE -- VAL WITHIN LO..HI (EACH END INCLUDED OR NOT); NAN AND
+C     INFINITY ARE OUTSIDE EVERY RANGE.  RULE SAYS IT IN WORDS.
+      SUBROUTINE RANGE(NAME,VAL,LO,LOIN,HI,HIIN,RULE)
+      CHARACTER*(*) NAME,RULE
+      DOUBLE PRECISION VAL,LO,HI
+      LOGICAL LOIN,HIIN,OK
+      OK=VAL .LE. HUGE(VAL) .AND. VAL .GE. -HUGE(VAL)
+      IF (OK .AND. LOIN) OK=VAL .GE. LO
+      IF (OK .AND. .NOT. LOIN) OK=VAL .GT. LO
+      IF (OK .AND. HIIN) OK=VAL .LE. HI
+      IF (OK .AND. .NOT. HIIN) OK=VAL .LT. HI
+      IF (.NOT. OK) THEN
+        WRITE(0,'(A,A,A,ES12.4,A,A)') 'vlmfig-legacy: ',NAME,' = ',
+     1   VAL,' ',RULE
+        ERROR STOP 2
+      END IF
+      RETURN
+      END
+C
+C     IRANGE -- AN INTEGER (ELEMENT J OF AN ARRAY WHEN J > 0) WITHIN
+C     LO..HI; THE RESTORED ROUTINES TEST THE FLAGS WITH .EQ. 1 AND TAKE
+C     ANY OTHER VALUE AS 0, SO 0 AND 1 ARE THE ONLY MEANINGS.
+      SUBROUTINE IRANGE(NAME,J,IVAL,LO,HI,WHAT)
+      CHARACTER*(*) NAME,WHAT
+      INTEGER J,IVAL,LO,HI
+      CHARACTER*24 IDX
+      IDX=''
+      IF (J .GT. 0) WRITE(IDX,'(A,I0,A)') '(',J,')'
+      IF (IVAL .LT. LO .OR. IVAL .GT. HI) THEN
+        WRITE(0,'(A,A,A,A,I0,A,I0,A,I0,A,A,A)') 'vlmfig-legacy: ',
+     1   NAME,TRIM(IDX),' = ',IVAL,' must be within ',LO,'..',HI,
+     2   ' (',WHAT,')'
+        ERROR STOP 2
+      END IF
+      RETURN
+      END
+C
+C     SPANY -- A FLAP'S INBOARD AND OUTBOARD Y: 0 <= YIN < YOUT <= SEMI
+C     (1E-6 ROOT CHORDS OF ROUND-OFF ALLOWED AT THE TIP).
+      SUBROUTINE SPANY(NIN,J,YIN,NOUT,YOUT,SEMI)
+      CHARACTER*(*) NIN,NOUT
+      DOUBLE PRECISION YIN,YOUT,SEMI
+      IF (.NOT. (YIN .GE. 0.0D0 .AND. YOUT .GT. YIN .AND.
+     1 YOUT .LE. SEMI+1.0D-6)) THEN
+        WRITE(0,'(A,A,A,I0,A,ES12.4,A,A,A,I0,A,ES12.4,A,ES12.4,A)')
+     1   'vlmfig-legacy: ',NIN,'(',J,') = ',YIN,', ',NOUT,'(',J,
+     2   ') = ',YOUT,': need 0 <= inboard y < outboard y <= semi-span ',
+     3   SEMI,' (a flap on the wing)'
+        ERROR STOP 2
+      END IF
       RETURN
       END
 C

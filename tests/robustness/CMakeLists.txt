@@ -11,11 +11,15 @@ gtest_discover_tests(robustness_test PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60
 # The bad-input matrix through the real CLI; renders reports/robustness.md
 # (VLMFIG_UPDATE_REPORTS=1 ctest -R BadInput rewrites it).
 add_executable(bad_input_test bad_input_test.cpp)
-target_link_libraries(bad_input_test PRIVATE vlmfig::vlmfig GTest::gtest_main)
+target_link_libraries(bad_input_test PRIVATE vlmfig::tools GTest::gtest_main)
 target_compile_options(bad_input_test PRIVATE -Wall -Wextra -Wpedantic
   $<$<BOOL:${VLMFIG_WERROR}>:-Werror>)
 target_compile_definitions(bad_input_test PRIVATE
   VLMFIG_CLI="$<TARGET_FILE:vlmfig_cli>"
   VLMFIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(bad_input_test vlmfig_cli)
+if(TARGET vlmfig-legacy)  # the Fortran port's namelist checks (second table)
+  target_compile_definitions(bad_input_test PRIVATE VLMFIG_LEGACY="$<TARGET_FILE:vlmfig-legacy>")
+  add_dependencies(bad_input_test vlmfig-legacy)
+endif()
 gtest_discover_tests(bad_input_test PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -18,6 +18,8 @@
 #include <vector>
 
 #include "vlmfig/analysis.hpp"
+#include "vlmfig/io/namelist.hpp"
+#include "vlmfig/io/toml_reader.hpp"
 #include "vlmfig/io/writers.hpp"
 #include "vlmfig/solver.hpp"
 #include "../support/scratch.hpp"
@@ -61,7 +63,7 @@ std::vector<BadInput> table() {
       "`title = \"Fl\\xfcgel\"`");
   add("non-ASCII outside a string", "[planform]\nleading_edge_sweep_deg = 7\xc2\xb2\n",
       {"non-ASCII character at line 2, column 27"});
-  add("huge file (2 MiB)", std::string(2u << 20, '#'), {"2097152 bytes", "the limit is 1048576 (1 MiB)"}, "",
+  add("huge file (2 MiB)", std::string(2u << 20, '#'), {"case file case.toml is over the limit of 1048576 bytes (1 MiB", "read stopped there"}, "",
       "2 MiB of `#`");
   add("TOML syntax error", "[planform\nroot_chord = 1\n", {"TOML syntax error at line 1"});
   // --- keys
@@ -127,6 +129,21 @@ std::vector<BadInput> table() {
   add("wake spacing 0", "[wake]\nnode_spacing = 0.0\n", {"wake.node_spacing = 0", "must be finite and > 0"});
   add("wake spacing < 0", "[wake]\nnode_spacing = -0.2\n", {"wake.node_spacing = -0.2", "> 0"});
   add("wake iterations 0", "[wake]\nmax_iterations = 0\n", {"wake.max_iterations = 0", ">= 1"});
+  add("wake nodes 1e9 (memory)", "[wake]\nnodes = 1000000000\n",
+      {"wake.nodes = 1000000000", "wake nodes need about", "GiB", "use fewer nodes"});
+  {
+    // 1000 alphas x 1000 heights x 1000 deflections: 1e9 points.
+    std::string a, h, d;
+    for (int k = 0; k < 1000; ++k) {
+      a += (k ? ", " : "") + std::to_string(1.0 + 0.04 * k);
+      h += (k ? ", " : "") + std::to_string(0.5 + 0.001 * k);
+      d += (k ? ", " : "") + std::to_string(-50.0 + 0.1 * k);
+    }
+    add("sweep of 1e9 points (memory)",
+        "[flight]\nalpha_deg = [" + a + "]\nheight_over_span = [" + h + "]\n" + flap(kListedHinge, "[" + d + "]"),
+        {"flight.alpha_deg = (1000 values)", "the sweep", "1e+09 points", "GiB", "split the sweep"}, "",
+        "1000 alphas, 1000 heights, a flap with 1000 deflections");
+  }
   // --- flight
   add("alpha 90", "[flight]\nalpha_deg = 90.0\n", {"flight.alpha_deg[0] = 90", "|alpha| < 90 degrees"});
   add("alpha -95 in a sweep", "[flight]\nalpha_deg = [10.0, -95.0]\n", {"flight.alpha_deg[1] = -95", "|alpha| < 90"});
@@ -152,6 +169,13 @@ std::vector<BadInput> table() {
       "[planform]\ntrailing_edge_sweep_deg = 24.6\n[wake]\nmodel = \"flat\"\n[flight]\nalpha_deg = 24.0\n"
       "height_over_span = 0.05\n",
       {"flight.height_over_span = 0.05", "alpha = 24 deg", "the minimum h/b"});
+  add("h/b below what the lattice resolves (10 x 10, alpha 2)",
+      "[lattice]\nchordwise = 10\nspanwise = 10\n[wake]\nmodel = \"flat\"\n[flight]\nalpha_deg = 2.0\n"
+      "height_over_span = 0.003\n",
+      {"flight.height_over_span = 0.003", "cannot resolve the ground", "lattice.chordwise >= "});
+  add("h/b 1e-6, legacy 5 x 4", "[model]\nvariant = \"legacy\"\n[lattice]\nchordwise = 5\nspanwise = 4\n[wake]\n"
+      "model = \"flat\"\n[flight]\nalpha_deg = 2.0\nheight_over_span = 1e-6\n",
+      {"flight.height_over_span = 1e-06", "cannot resolve the ground", "h/b >= "});
   // --- flaps
   add("hinge point outboard of the tip", flap("[[0.88, 0.0], [0.9, 0.5]]"),
       {"flaps[0].hinge[1] = [0.9, 0.5]", "must lie on the planform", "y must be within [0, b/2 = 0.36397]"});
@@ -195,6 +219,47 @@ std::vector<BadInput> table() {
   return t;
 }
 
+// The Fortran port's own namelist reader (legacy_fortran/vlmnml.f): a
+// namelist that vlmfig never writes, given to vlmfig-legacy directly. Each
+// row changes one variable of the namelist vlmfig writes for an example.
+struct BadNamelist {
+  std::string what;
+  std::string example;             // examples/NAME.toml, its first point
+  std::string group;               // "PANEL" or "DATA": where `setting` goes
+  std::string setting;             // e.g. "CT=2.0"
+  std::vector<std::string> needs;  // substrings of stderr
+};
+
+std::vector<BadNamelist> namelist_table() {
+  const std::string listed = "listed_1990", le = "cranked_leading_edge_flap";
+  return {
+      {"tip chord beyond the wing", listed, "DATA", "CT=2.0", {"CT = ", "leaves no wing", "semi-span"}},
+      {"reference chord 0", listed, "DATA", "CBAR=0.0", {"CBAR = ", "must be finite and > 0", "CM divides by it"}},
+      {"wake node spacing infinite", listed, "PANEL", "WAKDEL=Infinity", {"WAKDEL = ", "must be finite and > 0"}},
+      {"two LE segments without a crank station", listed, "DATA", "LEEDS=2, SWEEP(2)=60.0",
+       {"CRAN(1) = ", "must be > 0 and increasing", "LEEDS-1 crank stations"}},
+      {"dihedral 90 deg", listed, "DATA", "DI=90.0", {"DI = ", "deg must be within (-90, 90)", "COS(DI)"}},
+      {"TE flap flag 99", listed, "DATA", "ITEFLEC(1)=99", {"ITEFLEC(1) = 99 must be within 0..1 (a flag)"}},
+      {"TE flap side-edge flag 50", listed, "DATA", "ILINTO(1)=50", {"ILINTO(1) = 50 must be within 0..1 (a flag)"}},
+      {"TE flap outboard of the tip", listed, "DATA", "TOUTY(1)=5.0", {"TOUTY(1) = ", "<= semi-span"}},
+      {"LE flap edge index beyond the flaps", le, "DATA", "NUMEDGL=7", {"NUMEDGL = 7 must be within 1..1"}},
+  };
+}
+
+std::string namelist_text(const BadNamelist& b) {
+  vlmfig::Case c = vlmfig::io::read_case_file(fs::path(VLMFIG_SOURCE_DIR) / "examples" / (b.example + ".toml"));
+  c.model = vlmfig::model_preset(vlmfig::Variant::legacy);
+  c.lattice.spacing = vlmfig::Spacing::uniform;  // within the port's limits
+  c.lattice.chordwise = std::min(c.lattice.chordwise, 10);
+  c.lattice.spanwise = std::min(c.lattice.spanwise, 9);
+  std::string text = vlmfig::io::write_namelist(c, vlmfig::operating_points(c).at(0));
+  const std::string end = b.group == "PANEL" ? "\n/\n&DATA" : " NCMAX=";
+  const auto at = text.find(end);
+  if (at == std::string::npos) return text;
+  text.insert(at, b.group == "PANEL" ? ", " + b.setting : " " + b.setting + ",\n");
+  return text;
+}
+
 struct Outcome {
   int exit_code = -1;
   std::string out, err;
@@ -236,6 +301,29 @@ Outcome run(const BadInput& b, std::size_t i) {
   for (const auto& e : fs::directory_iterator(work))
     if (e.path().filename() != "case.toml") o.left.push_back(e.path().filename().string());
   fs::remove_all(dir);
+  return o;
+}
+
+Outcome run_namelist(const BadNamelist& b, std::size_t i) {
+  Outcome o;
+#ifdef VLMFIG_LEGACY
+  const fs::path dir = scratch() / ("nml" + std::to_string(i)), work = dir / "work";
+  fs::remove_all(dir);
+  fs::create_directories(work);
+  std::ofstream(work / "case.nml", std::ios::binary) << namelist_text(b);
+  const std::string cmd = "cd " + quote(work.string()) + " && " + quote(VLMFIG_LEGACY) + " case.nml result.txt >" +
+                          quote((dir / "stdout").string()) + " 2>" + quote((dir / "stderr").string());
+  const int st = std::system(cmd.c_str());
+  o.exit_code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  o.out = slurp(dir / "stdout");
+  o.err = slurp(dir / "stderr");
+  for (const auto& e : fs::directory_iterator(work))
+    if (e.path().filename() != "case.nml") o.left.push_back(e.path().filename().string());
+  fs::remove_all(dir);
+#else
+  (void)b;
+  (void)i;
+#endif
   return o;
 }
 
@@ -311,6 +399,8 @@ std::vector<NumericalRow> numerical_rows() {
   return rows;
 }
 
+const std::vector<Outcome>& namelist_outcomes();
+
 std::string render(const std::vector<BadInput>& t, const std::vector<Outcome>& o) {
   std::ostringstream r;
   r << "# Robustness: what vlmfig does with bad input\n\n"
@@ -331,6 +421,18 @@ std::string render(const std::vector<BadInput>& t, const std::vector<Outcome>& o
       << cell(machine_neutral(message_line(o[i].err)))
       << (t[i].gap.empty() || o[i].exit_code == t[i].exit_code ? "" : " **Known gap:** " + cell(t[i].gap) + ".")
       << " |\n";
+  r << "\n## Bad namelists given to the Fortran port\n\n"
+       "`vlmfig-legacy CASE.nml result.txt` (build/bin/vlmfig-legacy) with a namelist vlmfig never writes: the\n"
+       "namelist vlmfig writes for the example's first point (legacy variant, within the port's lattice limits)\n"
+       "with one setting added to its group. The checks are the namelist reader's (legacy_fortran/vlmnml.f,\n"
+       "NMLCHK), outside the restored routines; each exits 2 before any computation and writes no result.\n\n"
+       "| # | bad input | example | setting | exit | what vlmfig-legacy printed (first line of stderr) |\n"
+       "|---|---|---|---|---|---|\n";
+  const auto nt = namelist_table();
+  const auto& no = namelist_outcomes();
+  for (std::size_t i = 0; i < nt.size(); ++i)
+    r << "| " << i + 1 << " | " << cell(nt[i].what) << " | examples/" << nt[i].example << ".toml | `&" << nt[i].group
+      << " " << cell(nt[i].setting) << "` | " << no[i].exit_code << " | " << cell(message_line(no[i].err)) << " |\n";
   r << "\n## Numerical failures (library level)\n\n"
        "Not reachable from a valid case file on purpose, so checked on the library's own interfaces by the same\n"
        "test. A singular or non-finite system is an error (`vlmfig run` exits 1 naming the point); a\n"
@@ -348,6 +450,16 @@ std::string render(const std::vector<BadInput>& t, const std::vector<Outcome>& o
        "| Fortran port with run-time checks (`-fcheck=all`, signalling-NaN init, FP traps) | "
        "`build/bin/vlmfig-legacy-check CASE.nml` | legacy tests |\n";
   return r.str();
+}
+
+const std::vector<Outcome>& namelist_outcomes() {
+  static const std::vector<Outcome> o = [] {
+    std::vector<Outcome> v;
+    const auto t = namelist_table();
+    for (std::size_t i = 0; i < t.size(); ++i) v.push_back(run_namelist(t[i], i));
+    return v;
+  }();
+  return o;
 }
 
 const std::vector<Outcome>& outcomes() {
@@ -381,6 +493,20 @@ TEST(BadInput, RefusedWithKeyValueRuleExit2AndNoOutput) {
     EXPECT_TRUE(o[i].left.empty()) << "left behind: " << (o[i].left.empty() ? "" : o[i].left.front());
     // No NaN in a message except the echo of a NaN input.
     EXPECT_EQ(std::regex_replace(o[i].err, std::regex("= nan"), "").find("nan"), std::string::npos) << o[i].err;
+  }
+}
+
+TEST(BadInput, FortranPortRefusesBadNamelistsWithExit2AndNoResult) {
+#ifndef VLMFIG_LEGACY
+  GTEST_SKIP() << "vlmfig-legacy not built";
+#endif
+  const auto t = namelist_table();
+  const auto& o = namelist_outcomes();
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    SCOPED_TRACE("namelist row " + std::to_string(i + 1) + ": " + t[i].what);
+    EXPECT_EQ(o[i].exit_code, 2) << o[i].err;
+    for (const auto& s : t[i].needs) EXPECT_NE(o[i].err.find(s), std::string::npos) << "missing '" << s << "' in\n" << o[i].err;
+    EXPECT_TRUE(o[i].left.empty()) << "left behind: " << (o[i].left.empty() ? "" : o[i].left.front());
   }
 }
 

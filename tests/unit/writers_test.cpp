@@ -53,3 +53,23 @@ TEST(Namelist, ListedCase) {
   bad.lattice.spacing = Spacing::cosine;
   EXPECT_THROW(io::write_namelist(bad, operating_points(c).at(0)), std::invalid_argument);
 }
+
+// GEOM divides by tan of every TE sweep outboard of the first: 0 there
+// cannot be written, the outermost segment included (issue 26: the guard
+// stopped one segment short and passed the outermost 0).
+TEST(Namelist, OutboardTrailingEdgeSweepZeroIsRefusedOnEverySegment) {
+  Case c = io::read_case_file(VLMFIG_EXAMPLES_DIR "/listed_1990.toml");
+  c.flaps.clear();  // its hinge ends on the leading edge of this planform only
+  c.planform.trailing_edge_sweep_deg = {0.0, 10.0, 0.0};
+  c.planform.trailing_edge_crank_y = {0.1, 0.2};
+  ASSERT_TRUE(validate(c).empty()) << describe(validate(c).front());
+  try {
+    (void)io::write_namelist(c, operating_points(c).at(0));
+    ADD_FAILURE() << "an outermost TE sweep of 0 was written";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("planform.trailing_edge_sweep_deg[2]"), std::string::npos) << e.what();
+  }
+  c.planform.trailing_edge_sweep_deg = {0.0, 0.0, 10.0};
+  ASSERT_TRUE(validate(c).empty()) << describe(validate(c).front());
+  EXPECT_THROW((void)io::write_namelist(c, operating_points(c).at(0)), std::invalid_argument);
+}

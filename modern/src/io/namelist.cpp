@@ -99,15 +99,18 @@ std::string write_namelist(const Case& c, const OperatingPoint& op) {
   o << " NTREDS=" << te.size() << ",\n";
   for (std::size_t j = 0; j < te.size(); ++j) o << " TWEEP(" << j + 1 << ")=" << f(te[j]) << ",\n";
   double spock = 0.2;  // DATA.FOR's value; unused without TE cranks
+  // Every segment outboard of the first, the outermost included (one more
+  // than there are cranks).
+  for (std::size_t j = 1; j < g.tweep_rad.size(); ++j)
+    if (std::fabs(std::tan(g.tweep_rad[j])) < 1e-12)
+      throw std::invalid_argument("planform.trailing_edge_sweep_deg[" + std::to_string(j) +
+                                  "]: GEOM divides by tan of an outboard TE sweep; 0 cannot be expressed");
   double trcra = 1.0, yprev = 0.0;
   for (std::size_t j = 0; j < g.te_crank_y.size(); ++j) {
     const double tw = g.tweep_rad[j];
     const double y = g.te_crank_y[j];
     trcra += (y - yprev) * std::tan(tw);
     if (j == 0 && tw < .001) spock = y;  // GEOM: TRSPN(1)=SPOCK when TWEEP(1) < .001
-    if (j > 0 && std::fabs(std::tan(tw)) < 1e-12)
-      throw std::invalid_argument("planform.trailing_edge_sweep_deg[" + std::to_string(j) +
-                                  "]: GEOM divides by tan of an outboard TE sweep; 0 cannot be expressed");
     o << " TRCRA(" << j + 1 << ")=" << f(trcra) << ",\n";
     yprev = y;
   }

@@ -102,6 +102,24 @@ bool is_table_array(const py::handle& h) {
 
 std::string inline_value(const py::handle& raw, const std::string& key);
 
+// A case nests a few levels (a table, an array of tables, a hinge's
+// points); a dict or list that contains itself, or one nested thousands
+// deep, would recurse until the C stack overflows. Refused past this depth.
+constexpr int kMaxNesting = 32;
+thread_local int g_nesting = 0;
+struct NestingGuard {
+  explicit NestingGuard(const std::string& key) {
+    if (++g_nesting > kMaxNesting) {
+      --g_nesting;
+      bad_value(key, "nested more than " + std::to_string(kMaxNesting) +
+                         " levels deep (a list or dict that contains itself?)");
+    }
+  }
+  ~NestingGuard() { --g_nesting; }
+  NestingGuard(const NestingGuard&) = delete;
+  NestingGuard& operator=(const NestingGuard&) = delete;
+};
+
 std::string inline_table(const py::dict& d, const std::string& key) {
   std::string out = "{";
   bool first = true;
@@ -115,6 +133,7 @@ std::string inline_table(const py::dict& d, const std::string& key) {
 }
 
 std::string inline_value(const py::handle& raw, const std::string& key) {
+  const NestingGuard guard(key);
   const py::object v = plain(raw);
   if (v.is_none()) bad_value(key, "None is not a value (omit the key to take its default)");
   if (py::isinstance<py::bool_>(v)) return v.cast<bool>() ? "true" : "false";
@@ -142,6 +161,7 @@ std::string inline_value(const py::handle& raw, const std::string& key) {
 
 // One table: its plain keys, then its sub-tables, then its arrays of tables.
 void write_table(const py::dict& d, const std::string& path, const std::string& key_prefix, std::string& out) {
+  const NestingGuard guard(key_prefix);
   std::vector<std::pair<std::string, py::handle>> tables, table_arrays;
   for (const auto& [k, v] : d) {
     if (!py::isinstance<py::str>(k)) bad_value(key_prefix, "table keys must be strings");
@@ -322,7 +342,20 @@ py::dict run(const py::object& case_obj, const std::optional<std::string>& varia
   vlmfig::Result r;
   {
     py::gil_scoped_release nogil;
-    r = vlmfig::analyze_case(c);  // [model] method: lattice or lifting line
+    // Ctrl-C (and any other Python signal handler) is honoured between
+    // points and wake passes, not only after the sweep: the hooks take the
+    // GIL and raise the pending exception (KeyboardInterrupt) through it.
+    vlmfig::AnalysisHooks hooks;
+    const auto check_signals = [] {
+      py::gil_scoped_acquire gil;
+      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    };
+    hooks.select = [check_signals](std::size_t) {
+      check_signals();
+      return true;
+    };
+    hooks.on_wake_pass = [check_signals](std::size_t, int, double, bool) { check_signals(); };
+    r = vlmfig::analyze_case(c, hooks);  // [model] method: lattice or lifting line
   }
   // write_json refuses a non-finite number anywhere (names the field): the
   // same rule as the CLI's output.

@@ -188,6 +188,48 @@ class ErrorTest(unittest.TestCase):
         self.assert_case_error({"flight": {"alpha_deg": [10.0, 95.0]}}, "flight.alpha_deg[1]")
         self.assert_case_error({"lattice": {"chordwise": "five"}}, "lattice.chordwise", "integer")
 
+    def test_self_referential_and_deep_values_are_refused(self):
+        # Issue 26: these crashed the interpreter (C stack overflow).
+        loop = [10.0]
+        loop.append(loop)
+        table = {"chordwise": 4}
+        table["self"] = table
+        deep = 10.0
+        for _ in range(200000):
+            deep = [deep]
+        for case, where in [({"flight": {"alpha_deg": loop}}, "flight.alpha_deg[1][1][1]"),
+                            ({"lattice": table}, "lattice.self.self.self"),
+                            ({"flight": {"alpha_deg": deep}}, "flight.alpha_deg[0][0][0]")]:
+            with self.assertRaises(vlmfig.CaseError) as cm:
+                vlmfig.run(case)
+            self.assertIn(where, str(cm.exception))
+            self.assertIn("nested more than 32 levels deep", str(cm.exception))
+
+    def test_interrupt_stops_a_sweep_promptly(self):
+        # Issue 26: KeyboardInterrupt came only after the whole sweep. A
+        # relaxed-wake sweep of 100 points on 16 x 16 panels takes many
+        # seconds (about 0.1 s a point); the interrupt arrives 0.3 s in and
+        # must end the call within about a point.
+        import _thread
+        import threading
+        import time
+        case = {"lattice": {"chordwise": 16, "spanwise": 16},
+                "flight": {"alpha_deg": [4.0 + 0.2 * k for k in range(100)], "height_over_span": 0.5}}
+        t0 = time.monotonic()
+        full = None
+        timer = threading.Timer(0.3, _thread.interrupt_main)
+        timer.start()
+        try:
+            with self.assertRaises(KeyboardInterrupt):
+                full = vlmfig.run(case)
+        finally:
+            timer.cancel()
+        self.assertIsNone(full)
+        # 0.3 s until the interrupt, then at most one point or wake pass
+        # (about 0.1 s here) before it is seen: 2 s is a wide margin that the
+        # whole sweep (100 points) does not fit in.
+        self.assertLess(time.monotonic() - t0, 2.0)
+
     def test_unknown_key_names_the_key(self):
         self.assert_case_error({"planform": {"leading_edge_sweep": 70.0}}, "planform.leading_edge_sweep",
                                "leading_edge_sweep_deg")

@@ -88,6 +88,18 @@ double memory_limit_bytes(std::string& what) {
   return have;
 }
 
+// "" when `need` bytes fit in 80 % of what the process may use
+// (memory_limit_bytes), else "the limit is 80% of ... GiB".
+std::string over_memory(double need) {
+  std::string what;
+  const double have = memory_limit_bytes(what);
+  if (!(have > 0.0 && need > 0.8 * have)) return "";
+  std::ostringstream m;
+  m.precision(3);
+  m << "the limit is 80% of " << what << " " << have / 1073741824.0 << " GiB";
+  return m.str();
+}
+
 std::string idx(const std::string& key, std::size_t i) {
   return key + "[" + std::to_string(i) + "]";
 }
@@ -366,14 +378,12 @@ std::vector<ValidationIssue> validate(const Case& c) {
     // the kept wing-on-wing block are three N x N doubles.
     const double n = static_cast<double>(c.lattice.chordwise) * static_cast<double>(c.lattice.spanwise);
     const double need = 3.0 * 8.0 * n * n;
-    std::string what;
-    const double have = memory_limit_bytes(what);
-    if (have > 0.0 && need > 0.8 * have) {
+    if (const std::string limit = over_memory(need); !limit.empty()) {
       std::ostringstream m;
       m.precision(3);
       m << "with spanwise = " << c.lattice.spanwise << ", N = " << n << " panels need about "
-        << need / 1073741824.0 << " GiB for the influence matrices (3 N^2 doubles); the limit is 80% of "
-        << what << " " << have / 1073741824.0 << " GiB: use a coarser lattice";
+        << need / 1073741824.0 << " GiB for the influence matrices (3 N^2 doubles); " << limit
+        << ": use a coarser lattice";
       bad("lattice.chordwise", num(static_cast<long long>(c.lattice.chordwise)), m.str());
     }
   }
@@ -386,14 +396,11 @@ std::vector<ValidationIssue> validate(const Case& c) {
     // segment kernels' copies): 192 bytes a node.
     const double nodes = 2.0 * (c.lattice.spanwise + 1.0) * (c.wake.nodes + 1.0);
     const double need = 192.0 * nodes;
-    std::string what;
-    const double have = memory_limit_bytes(what);
-    if (have > 0.0 && need > 0.8 * have) {
+    if (const std::string limit = over_memory(need); !limit.empty()) {
       std::ostringstream m;
       m.precision(3);
       m << "with spanwise = " << c.lattice.spanwise << ", " << nodes << " wake nodes need about "
-        << need / 1073741824.0 << " GiB; the limit is 80% of " << what << " " << have / 1073741824.0
-        << " GiB: use fewer nodes (the default is 10)";
+        << need / 1073741824.0 << " GiB; " << limit << ": use fewer nodes (the default is 10)";
       bad("wake.nodes", num(static_cast<long long>(c.wake.nodes)), m.str());
     }
   }
@@ -487,15 +494,12 @@ std::vector<ValidationIssue> validate(const Case& c) {
       }
     }
     const double need = points * (1024.0 + 192.0 * std::max(1, c.lattice.spanwise));
-    std::string what;
-    const double have = memory_limit_bytes(what);
-    if (have > 0.0 && need > 0.8 * have) {
+    if (const std::string limit = over_memory(need); !limit.empty()) {
       std::ostringstream m;
       m.precision(3);
       m << "the sweep (the product of flight.alpha_deg, flight.height_over_span and every flap's deflection_deg) "
-        << "has " << points << " points, whose results need about " << need / 1073741824.0
-        << " GiB; the limit is 80% of " << what << " " << have / 1073741824.0
-        << " GiB: split the sweep into several cases";
+        << "has " << points << " points, whose results need about " << need / 1073741824.0 << " GiB; " << limit
+        << ": split the sweep into several cases";
       bad(key, "(" + std::to_string(longest) + " values)", m.str());
     }
   }

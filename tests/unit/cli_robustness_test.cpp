@@ -61,19 +61,12 @@ alpha_deg = [5.0, 10.0, 15.0]
 height_over_span = [0.3, 0.6]
 )";
 
-const char* kOther = R"(
-title = "another case"
-[planform]
-leading_edge_sweep_deg = 74.0
-[lattice]
-chordwise = 4
-spanwise = 4
-[wake]
-model = "flat"
-[flight]
-alpha_deg = [5.0, 10.0, 15.0]
-height_over_span = [0.3, 0.6]
-)";
+// Another case: the same sweep on a 74 deg delta.
+std::string other_case() {
+  std::string t = kSmall;
+  t.replace(t.find("70.0"), 4, "74.0");
+  return t;
+}
 
 bool is_regular_file_not_link(const fs::path& p) {
   struct stat st {};
@@ -123,7 +116,7 @@ TEST(CliRobustness, LongestLegalOutputNameIsWritten) {
 TEST(CliRobustness, PipedCaseIsFingerprintedFromItsBytes) {
   const fs::path d = fresh_dir("pipe");
   write(d / "a.toml", kSmall);
-  write(d / "b.toml", kOther);
+  write(d / "b.toml", other_case());
   const Cli file = run_in(d, cli() + " run a.toml --quiet");
   const Cli piped = run_in(d, "cat a.toml | " + cli() + " run /dev/stdin --quiet");
   ASSERT_EQ(file.status, 0) << file.err;

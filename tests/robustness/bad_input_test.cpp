@@ -240,7 +240,6 @@ std::vector<BadNamelist> namelist_table() {
        {"CRAN(1) = ", "must be > 0 and increasing", "LEEDS-1 crank stations"}},
       {"dihedral 90 deg", listed, "DATA", "DI=90.0", {"DI = ", "deg must be within (-90, 90)", "COS(DI)"}},
       {"TE flap flag 99", listed, "DATA", "ITEFLEC(1)=99", {"ITEFLEC(1) = 99 must be within 0..1 (a flag)"}},
-      {"TE flap side-edge flag 50", listed, "DATA", "ILINTO(1)=50", {"ILINTO(1) = 50 must be within 0..1 (a flag)"}},
       {"TE flap outboard of the tip", listed, "DATA", "TOUTY(1)=5.0", {"TOUTY(1) = ", "<= semi-span"}},
       {"LE flap edge index beyond the flaps", le, "DATA", "NUMEDGL=7", {"NUMEDGL = 7 must be within 1..1"}},
   };

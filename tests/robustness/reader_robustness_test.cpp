@@ -140,14 +140,25 @@ TEST(GroundClearance, NotchedWingBelowTheGroundIsRefusedWithTheMinimumHeight) {
     // near 0.09 is 5e-8; 1e-7 covers it.
     EXPECT_NEAR(reported, hb_min, 1e-7) << m;
   }
+  // Just above the minimum the wing clears the ground; 0.004 c0 above it a
+  // 5-chordwise lattice cannot resolve the ground (issue 26, analysis.cpp),
+  // and that refusal, not the ground contact, is what is said.
   const auto ok = parse_case(arrow_case(1.05 * hb_min), "ok");
-  EXPECT_NO_THROW((void)vlmfig::solve_point(ok, vlmfig::operating_points(ok)[0]));
+  try {
+    (void)vlmfig::solve_point(ok, vlmfig::operating_points(ok)[0]);
+  } catch (const vlmfig::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("cannot resolve the ground"), std::string::npos) << m;
+    EXPECT_EQ(m.find("at or below the ground"), std::string::npos) << m;
+  }
 }
 
 TEST(GroundClearance, ADeflectedFlapCountsToo) {
   // The plain delta clears h/b = 0.02 at alpha 4 deg (TE at h); a 30 deg
   // TE-down flap of 0.3 c0 drops its trailing edge by about 0.15 c0.
-  const std::string base = "[wake]\nmodel = \"flat\"\n[flight]\nalpha_deg = 4.0\nheight_over_span = 0.02\n";
+  // 10 panels chordwise resolve the ground at h/b 0.02 (analysis.cpp).
+  const std::string base =
+      "[lattice]\nchordwise = 10\n[wake]\nmodel = \"flat\"\n[flight]\nalpha_deg = 4.0\nheight_over_span = 0.02\n";
   const auto plain = parse_case(base, "plain");
   EXPECT_NO_THROW((void)vlmfig::solve_point(plain, vlmfig::operating_points(plain)[0]));
   const auto flapped = parse_case(

@@ -19,6 +19,8 @@
 #include <thread>
 
 #include "cli_process.hpp"
+#include "vlmfig/io/sweep.hpp"
+#include "vlmfig/io/writers.hpp"
 #include "test_util.hpp"
 #include "../support/scratch.hpp"
 
@@ -290,13 +292,12 @@ TEST(CliSweep, ResumeFromAPreparedJournalWithATornLine) {
   const auto ref = nlohmann::json::parse(expected);
   // The journal a run killed after points 0, 1, 2 and while writing point 3
   // would leave (header, three complete lines, a torn fourth).
-  nlohmann::json header = {{"journal", "vlmfig-journal/1"},
-                           {"case_fingerprint", ref.at("case_fingerprint")},
-                           {"shard", nullptr},
-                           {"total_points", 9}};
+  nlohmann::json header = nlohmann::json::parse(vlmfig::io::journal_header_line(
+      {ref.at("case_fingerprint").get<std::string>(), std::nullopt, 9}));
   std::string text = header.dump() + "\n";
-  for (int i = 0; i < 3; ++i) text += ref.at("points").at(i).dump() + "\n";
-  const std::string torn = ref.at("points").at(3).dump();
+  auto line = [&](int i) { return vlmfig::io::journal_point_line(vlmfig::io::point_from_json(ref.at("points").at(i))); };
+  for (int i = 0; i < 3; ++i) text += line(i) + "\n";
+  const std::string torn = line(3);
   text += torn.substr(0, torn.size() / 2);
   const fs::path out = d / "r.json";
   write(d / "r.json.partial", text);

@@ -346,6 +346,8 @@ TEST(Merge, RefusesBadSets) {
   // Overlap without a repeated shard number: point 0 also in shard 2.
   auto overlap = docs;
   overlap[1].second["points"].push_back(docs[0].second["points"][0]);
+  // (with its checksum made to match: past the record check, to the overlap check)
+  overlap[1].second["points_checksum"] = io::record_checksum(overlap[1].second["points"].dump());
   EXPECT_NE(merge_error(overlap).find("point 0 overlaps with s1.json"), std::string::npos) << merge_error(overlap);
   auto other = shard_docs(3, "fnv1a64:2");
   EXPECT_NE(merge_error({docs[0], other[1], docs[2]}).find("case fingerprint fnv1a64:2 differs"), std::string::npos);

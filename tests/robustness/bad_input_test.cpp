@@ -328,6 +328,16 @@ Outcome run_namelist(const BadNamelist& b, std::size_t i) {
 
 std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
 
+// The port's own line ("vlmfig-legacy: ..."; the runtime's "ERROR STOP 2"
+// and backtrace around it are not part of the message).
+std::string legacy_message(const std::string& err) {
+  const auto at = err.find("vlmfig-legacy: ");
+  if (at == std::string::npos) return first_line(err);
+  std::string l = first_line(err.substr(at));
+  while (!l.empty() && l.back() == ' ') l.pop_back();
+  return l;
+}
+
 // The first line of stderr, with the next one when it ends in ':' (a list).
 std::string message_line(const std::string& s) {
   std::string l = first_line(s);
@@ -425,13 +435,13 @@ std::string render(const std::vector<BadInput>& t, const std::vector<Outcome>& o
        "namelist vlmfig writes for the example's first point (legacy variant, within the port's lattice limits)\n"
        "with one setting added to its group. The checks are the namelist reader's (legacy_fortran/vlmnml.f,\n"
        "NMLCHK), outside the restored routines; each exits 2 before any computation and writes no result.\n\n"
-       "| # | bad input | example | setting | exit | what vlmfig-legacy printed (first line of stderr) |\n"
+       "| # | bad input | example | setting | exit | what vlmfig-legacy printed (its message line on stderr) |\n"
        "|---|---|---|---|---|---|\n";
   const auto nt = namelist_table();
   const auto& no = namelist_outcomes();
   for (std::size_t i = 0; i < nt.size(); ++i)
     r << "| " << i + 1 << " | " << cell(nt[i].what) << " | examples/" << nt[i].example << ".toml | `&" << nt[i].group
-      << " " << cell(nt[i].setting) << "` | " << no[i].exit_code << " | " << cell(message_line(no[i].err)) << " |\n";
+      << " " << cell(nt[i].setting) << "` | " << no[i].exit_code << " | " << cell(legacy_message(no[i].err)) << " |\n";
   r << "\n## Numerical failures (library level)\n\n"
        "Not reachable from a valid case file on purpose, so checked on the library's own interfaces by the same\n"
        "test. A singular or non-finite system is an error (`vlmfig run` exits 1 naming the point); a\n"

@@ -5,6 +5,7 @@
 // not depend on any thread setting.
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -345,5 +346,47 @@ TEST(CliRobustness, UnboundedInputsAreRefusedBeforeAllocating) {
   const Cli m = run_in(d, "ulimit -v 4000000; timeout 60 " + cli() + " merge s1.json s2.json");
   EXPECT_EQ(m.status, 2) << m.err;
   EXPECT_NE(m.err.find("999999999994 of 1000000000000 points missing (indices 6 7 8"), std::string::npos) << m.err;
+  fs::remove_all(d);
+}
+
+// Item 11: the smaller ones. A UTF-8 byte-order mark is not part of the
+// text; --point -1 is refused, not wrapped; a journal without a point does
+// not block the next run; a journal locked by a running vlmfig is refused;
+// `..` in -o is resolved by the kernel (through a symlinked directory).
+TEST(CliRobustness, SmallerInputAndOutputCases) {
+  const fs::path d = fresh_dir("smaller");
+  write(d / "case.toml", kSmall);
+  write(d / "bom.toml", "\xEF\xBB\xBF" + std::string(kSmall));
+  const Cli bom = run_in(d, cli() + " run bom.toml --quiet");
+  ASSERT_EQ(bom.status, 0) << bom.err;
+  EXPECT_EQ(nlohmann::json::parse(bom.out).at("points").size(), 6u);
+
+  const Cli point = run_in(d, cli() + " namelist case.toml --point -1");
+  EXPECT_EQ(point.status, 2) << point.err;
+  EXPECT_NE(point.err.find("--point -1 out of range: must be within 0..5"), std::string::npos) << point.err;
+
+  const std::string fp = nlohmann::json::parse(run_in(d, cli() + " run case.toml --quiet").out).at("case_fingerprint");
+  write(d / "h.json.partial", vlmfig::io::journal_header_line({fp, std::nullopt, 6}) + "\n");
+  const Cli header_only = run_in(d, cli() + " run case.toml --quiet -o h.json");
+  EXPECT_EQ(header_only.status, 0) << header_only.err;
+  EXPECT_TRUE(fs::exists(d / "h.json"));
+  EXPECT_FALSE(fs::exists(d / "h.json.partial"));
+
+  write(d / "l.json.partial", vlmfig::io::journal_header_line({fp, std::nullopt, 6}) + "\n");
+  const int fd = ::open((d / "l.json.partial").c_str(), O_RDONLY);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);  // as a running vlmfig holds it
+  const Cli locked = run_in(d, cli() + " run case.toml --quiet --resume -o l.json");
+  ::close(fd);
+  EXPECT_EQ(locked.status, 2) << locked.err;
+  EXPECT_NE(locked.err.find("is being written by another vlmfig run"), std::string::npos) << locked.err;
+  EXPECT_FALSE(fs::exists(d / "l.json"));
+
+  fs::create_directories(d / "real" / "sub");
+  fs::create_directory_symlink("real/sub", d / "link");
+  const Cli dots = run_in(d, cli() + " run case.toml --quiet -o link/../dots.json");
+  EXPECT_EQ(dots.status, 0) << dots.err;
+  EXPECT_TRUE(fs::exists(d / "real" / "dots.json")) << "the kernel's link/.. is real/";
+  EXPECT_FALSE(fs::exists(d / "dots.json"));
   fs::remove_all(d);
 }

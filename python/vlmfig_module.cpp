@@ -244,6 +244,9 @@ py::dict result_arrays(const vlmfig::Result& r, std::size_t nflaps) {
   std::vector<long long> index(n), iterations(n);
   std::vector<bool> free_air(n), converged(n);
   std::vector<double> alpha(n), hb(n), clp(n), clv(n), cl(n), cmp(n), cmv(n), cm(n), kp(n), kv(n), resid(n);
+  // Drag (suction.hpp): L/D and e are NaN where undefined (CD = 0, CDi_trefftz
+  // = 0: alpha 0 of an uncambered wing), where the point list has None.
+  std::vector<double> cd(n), cdi(n), cdt(n), lod(n), eff(n), clvs(n), kvse(n);
   std::vector<std::vector<double>> flaps(n);
   bool have_da = n > 0, have_dd = n > 0 && nflaps > 0;
   std::vector<double> dcla(n), dcma(n);
@@ -266,6 +269,13 @@ py::dict result_arrays(const vlmfig::Result& r, std::size_t nflaps) {
     cm[i] = p.loads.CM;
     kp[i] = p.loads.Kp;
     kv[i] = p.loads.Kv;
+    cd[i] = p.loads.CD;
+    cdi[i] = p.loads.CDi;
+    cdt[i] = p.loads.CDi_trefftz;
+    lod[i] = p.loads.L_over_D.value_or(NAN);
+    eff[i] = p.loads.e.value_or(NAN);
+    clvs[i] = p.loads.CL_vortex_side;
+    kvse[i] = p.loads.Kv_se;
     iterations[i] = p.wake.iterations;
     converged[i] = p.wake.converged;
     resid[i] = p.wake.residual_deg;
@@ -303,6 +313,15 @@ py::dict result_arrays(const vlmfig::Result& r, std::size_t nflaps) {
   a["CM"] = vector_array(cm);
   a["Kp"] = vector_array(kp);
   a["Kv"] = vector_array(kv);
+  if (r.method != vlmfig::Method::lifting_line) {
+    a["CD"] = vector_array(cd);
+    a["CDi"] = vector_array(cdi);
+    a["CDi_trefftz"] = vector_array(cdt);
+    a["L_over_D"] = vector_array(lod);
+    a["e"] = vector_array(eff);
+    a["CL_vortex_side"] = vector_array(clvs);
+    a["Kv_se"] = vector_array(kvse);
+  }
   a["wake_iterations"] = vector_array(iterations);
   a["wake_converged"] = bool_array(converged);
   a["wake_residual_deg"] = vector_array(resid);
@@ -417,6 +436,13 @@ py::dict solve_one(const py::object& case_obj, const std::optional<double>& alph
   loads["CM"] = L.CM;
   loads["Kp"] = L.Kp;
   loads["Kv"] = L.Kv;
+  loads["CD"] = L.CD;
+  loads["CDi"] = L.CDi;
+  loads["CDi_trefftz"] = L.CDi_trefftz;
+  loads["L_over_D"] = L.L_over_D ? py::object(py::float_(*L.L_over_D)) : py::object(py::none());
+  loads["e"] = L.e ? py::object(py::float_(*L.e)) : py::object(py::none());
+  loads["CL_vortex_side"] = L.CL_vortex_side;
+  loads["Kv_se"] = L.Kv_se;
   std::vector<double> y, width, circ, down, kp, clv;
   for (const auto& st : L.strips) {
     y.push_back(st.y);

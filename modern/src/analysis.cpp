@@ -17,6 +17,7 @@
 #include "vlmfig/images.hpp"
 #include "vlmfig/influence.hpp"
 #include "vlmfig/solver.hpp"
+#include "vlmfig/suction.hpp"
 
 namespace vlmfig {
 
@@ -312,14 +313,40 @@ class PointPipeline {
                                m_.potential_force_near_field ? std::span<const Vec3>(nf.bound_velocity)
                                                              : std::span<const Vec3>());
     }
+    edge_force_stage(w, unit ? &*unit : nullptr, ref);
     s_.wake_record = {c_.wake.model, ncount / 2, w.converged, residual_deg(w), relaxer_.ground_safeguard_nodes()};
-    for (double v : {s_.loads.CL, s_.loads.CM, s_.loads.Kp, s_.loads.Kv})
+    for (double v : {s_.loads.CL, s_.loads.CM, s_.loads.Kp, s_.loads.Kv, s_.loads.CD, s_.loads.CDi_trefftz,
+                     s_.loads.Kv_se})
       if (!std::isfinite(v)) throw AnalysisError("non-finite load coefficient");
   }
 
   static double residual_deg(const WakePass& w) { return w.max_angle * 180.0 / kPi; }
 
  private:
+  // Drag, far-field suction, kept chordwise force, side edge (suction.hpp):
+  // the stage after compute_loads. The side edge needs the velocity induced
+  // at the tip legs' midpoints (of the wake gamma was solved with).
+  void edge_force_stage(const WakePass& w, const UnitSolution* unit, const MomentReference& ref) {
+    EdgeForceInput in;
+    in.trefftz = trefftz_plane(lat_, g_, s_.gamma, alpha_, images_.ground);
+    if (unit) {
+      in.unit_gamma = &unit->gamma;
+      in.unit_cdi_trefftz = trefftz_plane(lat_, g_, unit->gamma, alpha_, images_.ground).CDi;
+    }
+    std::vector<Vec3> side_velocity, unit_side_velocity;
+    if (m_.side_edge_vortex_lift && m_.leading_edge == LeadingEdge::sharp) {
+      const std::vector<Vec3> pts = side_edge_points(lat_);
+      const std::vector<int> none(pts.size(), -1);
+      const Wake& wake = near_field() ? w.solved_wake : s_.wake;
+      side_velocity = induced(wake, s_.gamma, pts, none);
+      if (unit) unit_side_velocity = induced(wake, unit->gamma, pts, none);
+    }
+    in.side_edge_velocity = side_velocity;
+    in.unit_side_edge_velocity = unit_side_velocity;
+    PhaseTimer t(times_.loads_s);
+    apply_edge_forces(s_.loads, lat_, g_, s_.gamma, alpha_, ref, m_, in);
+  }
+
   // Velocities at the bound-vortex midpoints (the Kutta-Joukowski force
   // points), for the near-field suction and force.
   struct NearField {

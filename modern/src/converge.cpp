@@ -256,6 +256,13 @@ ConvergenceStudy converge(const Case& base, std::vector<LatticeSize> lattices) {
       col("x_cp").push_back(centre_of_pressure(L.CL, L.CM, r.moment_x, r.reference_chord));
       col("Kp").push_back(L.Kp);
       col("Kv").push_back(L.Kv);
+      // Issue 23: the vortex moment, the drag and the side edge.
+      col("CM_v").push_back(L.CM_vortex);
+      col("CD").push_back(L.CD);
+      col("CDi").push_back(L.CDi);
+      col("CDi_trefftz").push_back(L.CDi_trefftz);
+      col("e").push_back(L.e);
+      col("Kv_se").push_back(L.Kv_se);
       const Derivatives d = p.derivatives.value_or(Derivatives{});
       col("dCL_dalpha").push_back(d.dCL_dalpha_per_deg);
       col("dCM_dalpha").push_back(d.dCM_dalpha_per_deg);

@@ -46,6 +46,7 @@ Loads compute_loads(const Lattice& lat, const PlanformGeometry& g, const Eigen::
     throw std::invalid_argument("compute_loads: the lattice has no strip chords for the leading-edge singularity");
   // Free stream in body axes (x aft, z up), unit speed.
   const Vec3 vinf{ca, 0.0, sa};
+  out.panel_normal_force.assign(lat.size(), 0.0);
   for (int j = 0; j < lat.nspan; ++j) {
     const std::size_t jj = static_cast<std::size_t>(j);
     const double weight = 4.0 * lat.strip_width[jj] / g.area;  // WEIGHT = 4.0*DELY/AIREA
@@ -63,6 +64,7 @@ Loads compute_loads(const Lattice& lat, const PlanformGeometry& g, const Eigen::
         const Vec3 seg = lat.right[id] - lat.left[id];
         const Vec3 f = gam * cross(vinf + bound_velocity[id], seg);
         const double normal = f.z / seg.y;
+        out.panel_normal_force[id] = normal;
         normal_strip += normal;
         thrust_strip += -f.x / seg.y;
         cl_strip += normal * ca;
@@ -71,6 +73,7 @@ Loads compute_loads(const Lattice& lat, const PlanformGeometry& g, const Eigen::
         cl_strip = gam * ca * ca + cl_strip;
         pp_strip = gam * ca * (ref.moment_x - xarm) + pp_strip;
         normal_strip += gam * ca;
+        out.panel_normal_force[id] = gam * ca;
         thrust_strip += gam * sa;
       }
     }
@@ -106,6 +109,8 @@ Loads compute_loads(const Lattice& lat, const PlanformGeometry& g, const Eigen::
     s.normal_force = normal_strip;
     s.thrust = thrust_strip;
     s.le_singularity = les.C;
+    s.suction = cs;
+    s.suction_sign = sign;
     const bool limit = unit && m.zero_alpha_limits && sa == 0.0;
     double g1 = 0.0;
     if (limit)
@@ -126,10 +131,11 @@ Loads compute_loads(const Lattice& lat, const PlanformGeometry& g, const Eigen::
       if (singularity) {
         const LeadingEdgeSingularity u = leading_edge_singularity(
             unit->gamma(static_cast<Eigen::Index>(lat.index(0, j))), lat.strip_chord[jj], plate_g1);
-        kv_limit += kPi * lat.strip_chord[jj] / 16.0 * u.C * u.C / (std::sin(xwee) * std::sin(xwee)) * weight;
+        out.strips.back().suction_unit = kPi * lat.strip_chord[jj] / 16.0 * u.C * u.C / (std::sin(xwee) * std::sin(xwee));
       } else {
-        kv_limit += g1 * (1.0 - unit->wi[jj]) / std::sin(xwee) * weight;
+        out.strips.back().suction_unit = g1 * (1.0 - unit->wi[jj]) / std::sin(xwee);
       }
+      kv_limit += out.strips.back().suction_unit * weight;
     }
   }
   if (m.potential_moment_divided_by_chord) ppit /= ref.chord;

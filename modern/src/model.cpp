@@ -75,6 +75,19 @@ constexpr std::array kSwitches{
                 "suction from the leading-edge singularity, read from the first chordwise vortex of each strip "
                 "(legacy: the strip's whole chordwise force)",
                 true},
+    ModelSwitch{"suction_total_from_far_field", &Model::suction_total_from_far_field,
+                "suction total from the far field, C_T = (C_N sin a - CDi_trefftz)/cos a less the tilted panels' "
+                "chordwise pressure force, spread as the leading-edge suction (legacy: summed from the lattice's "
+                "local forces, which depends on the panel shape)",
+                true},
+    ModelSwitch{"chordwise_force_in_lift_and_moment", &Model::chordwise_force_in_lift_and_moment,
+                "the chordwise force that is not edge suction stays in CL and CD, and every force's moment, the "
+                "chordwise ones' about the reference height too, is in CM (legacy: CL_p = C_N cos a, no "
+                "chordwise moment)",
+                true},
+    ModelSwitch{"side_edge_vortex_lift", &Model::side_edge_vortex_lift,
+                "Lamar's side-edge vortex lift from the tip chord's bound-leg forces (legacy: leading edge only)",
+                true},
 };
 }  // namespace
 
@@ -93,5 +106,7 @@ std::span<const ModelSwitch> model_switches() noexcept { return kSwitches; }
 std::string_view to_string(Variant v) noexcept {
   return v == Variant::legacy ? "legacy" : "reference";
 }
+
+std::string_view to_string(LeadingEdge e) noexcept { return e == LeadingEdge::sharp ? "sharp" : "round"; }
 
 }  // namespace vlmfig

@@ -195,6 +195,8 @@ std::map<std::string, SvgPanel> read_svg(const std::string& svg) {
 // air: no 0.02/hb term); flap derivative dCL/ddelta = 0.01 + 0.001/hb.
 double cl_of(double alpha, const double* hb, double delta) { return 0.05 * alpha + (hb ? 0.02 / *hb : 0.0) + 0.01 * delta; }
 double cm_of(double cl, double delta) { return -0.1 * cl + 0.001 * delta; }
+// CD = 0.3 CL^2 + 0.001 delta, CDi_trefftz = 0.2 CL^2.
+double cd_of(double cl, double delta) { return 0.3 * cl * cl + 0.001 * delta; }
 
 json synthetic_result(const std::vector<double>& alphas, const std::vector<double>& hbs, bool free_air,
                       const std::vector<double>& deltas, bool derivatives, double aspect_ratio = 1.8) {
@@ -222,6 +224,8 @@ json synthetic_result(const std::vector<double>& alphas, const std::vector<doubl
         p["CM"] = cm_of(cl, d);
         p["CM_potential"] = 0.0;
         p["CM_vortex"] = 0.0;
+        p["CD"] = cd_of(cl, d);
+        p["CDi_trefftz"] = 0.2 * cl * cl;
         if (derivatives)
           p["derivatives"] = {{"dCL_ddelta_per_deg", {0.01 + (h ? 0.001 / *h : 0.0)}}, {"dCM_ddelta_per_deg", {0.001}}};
         pts.push_back(p);
@@ -284,7 +288,7 @@ TEST(PlotSweep, AllFourPlotsHoldTheExpectedSeries) {
   const std::vector<double> alphas{4, 8, 12, 16}, hbs{0.2, 0.4, 0.8}, deltas{0, 10};
   const json doc = synthetic_result(alphas, hbs, true, deltas, true);
   const auto set = vlmfig::plot::make_sweep_plots(doc, {});
-  ASSERT_EQ(set.files.size(), 4u);
+  ASSERT_EQ(set.files.size(), 5u);
   EXPECT_TRUE(set.skipped.empty());
   for (const auto& [name, svg] : set.files) EXPECT_EQ(xml_problem(svg), "") << name;
 
@@ -313,6 +317,20 @@ TEST(PlotSweep, AllFourPlotsHoldTheExpectedSeries) {
     const double c = cl_of(alphas[i], nullptr, 10);
     EXPECT_TRUE(vlmfig::test::near_rel(m.x[i], c, kDataRel));
     EXPECT_TRUE(vlmfig::test::near_rel(m.y[i], cm_of(c, 10), kDataRel));
+  }
+
+  // drag_polar: CL against CD and against CDi_trefftz, per (h/b, flap).
+  const auto dp = read_svg(set.files.at("drag_polar.svg"));
+  EXPECT_EQ(dp.at("CL_CD").series.size(), 16u);
+  const SvgSeries& pc = dp.at("CL_CD").series.at("free_f10");
+  const SvgSeries& pt = dp.at("CL_CD").series.at("free_f10_trefftz");
+  ASSERT_EQ(pc.n, 4);
+  ASSERT_EQ(pt.n, 4);
+  for (std::size_t i = 0; i < alphas.size(); ++i) {
+    const double c = cl_of(alphas[i], nullptr, 10);
+    EXPECT_TRUE(vlmfig::test::near_rel(pc.x[i], cd_of(c, 10), kDataRel));
+    EXPECT_TRUE(vlmfig::test::near_rel(pc.y[i], c, kDataRel));
+    EXPECT_TRUE(vlmfig::test::near_rel(pt.x[i], 0.2 * c * c, kDataRel));
   }
 
   // ground_effect: per (alpha, flap), relative to free air: Delta CL = 0.02/hb, Delta CM = -0.1 Delta CL.
@@ -347,9 +365,10 @@ TEST(PlotSweep, GroundEffectFallsBackToTheLargestHeight) {
   for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(d.y[i], 0.02 / d.x[i] - 0.02 / 0.9, 1e-12);  // as above
   // One alpha per setting, no derivatives: the other plots are skipped with a reason.
   EXPECT_EQ(set.files.size(), 1u);
-  ASSERT_EQ(set.skipped.size(), 3u);
+  ASSERT_EQ(set.skipped.size(), 4u);
   EXPECT_NE(set.skipped[0].find("cl_alpha.svg: no flap/height setting has more than one alpha"), std::string::npos);
-  EXPECT_NE(set.skipped[2].find("control_derivatives.svg"), std::string::npos);
+  EXPECT_NE(set.skipped[2].find("drag_polar.svg"), std::string::npos);
+  EXPECT_NE(set.skipped[3].find("control_derivatives.svg"), std::string::npos);
 }
 
 TEST(PlotSweep, RefusesADocumentThatIsNotAResult) {

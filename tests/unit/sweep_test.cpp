@@ -59,9 +59,39 @@ vlmfig::Result full_sample() {
   vlmfig::PointResult p;
   p.index = 7;
   p.point = {24.0, 0.1, {10.0, -5.5}};
-  p.loads = {1e-300, 2.2250738585072014e-308, 5e-324, -1.5, 1e300, 0.3, 2.5, 3.125, 0.25, -0.125, {}};
-  p.loads.strips.push_back({0.05, 0.1, 0.123456789012345678, -0.01, 1.2, 0.02, 0.0, 0.0, 0.0});
-  p.loads.strips.push_back({0.15, 0.1, 0.2, -0.02, 1.3, 0.03, 0.0, 0.0, 0.0});
+  vlmfig::Loads& L = p.loads;
+  L.CL_potential = 1e-300;
+  L.CL_vortex = 2.2250738585072014e-308;
+  L.CL = 5e-324;
+  L.CM_potential = -1.5;
+  L.CM_vortex = 1e300;
+  L.CM = 0.3;
+  L.Kp = 2.5;
+  L.Kv = 3.125;
+  L.CN_potential = 0.25;
+  L.CT_potential = -0.125;
+  L.CD = 0.0625;
+  L.CDi_trefftz = 0.03125;
+  L.L_over_D = 1e-300 / 0.0625;
+  L.e = 0.9375;
+  L.CDi = 0.015625;
+  L.CT_suction = 0.0078125;
+  L.CT_chordwise = -0.00390625;
+  L.CL_vortex_side = 0.5;
+  L.CM_vortex_side = -0.25;
+  L.Kv_se = 2.125;
+  auto strip = [](double y, double w, double g, double wi, double kp, double clv) {
+    vlmfig::StripLoad s;
+    s.y = y;
+    s.width = w;
+    s.circulation = g;
+    s.downwash = wi;
+    s.kp = kp;
+    s.cl_vortex = clv;
+    return s;
+  };
+  L.strips.push_back(strip(0.05, 0.1, 0.123456789012345678, -0.01, 1.2, 0.02));
+  L.strips.push_back(strip(0.15, 0.1, 0.2, -0.02, 1.3, 0.03));
   p.wake = {vlmfig::WakeModel::relaxed, 10, false, 97.54537571767179, 0};
   vlmfig::Derivatives d;
   d.dCL_dalpha_per_deg = 0.04;
@@ -197,6 +227,16 @@ TEST(Writers, NonFiniteAnywhereIsRefusedByEveryWriter) {
       {"points[0].Kv", [](R& r, double v) { r.points[0].loads.Kv = v; }},
       {"points[0].CN_potential", [](R& r, double v) { r.points[0].loads.CN_potential = v; }},
       {"points[0].CT_potential", [](R& r, double v) { r.points[0].loads.CT_potential = v; }},
+      {"points[0].CD", [](R& r, double v) { r.points[0].loads.CD = v; }},
+      {"points[0].CDi", [](R& r, double v) { r.points[0].loads.CDi = v; }},
+      {"points[0].CDi_trefftz", [](R& r, double v) { r.points[0].loads.CDi_trefftz = v; }},
+      {"points[0].L_over_D", [](R& r, double v) { r.points[0].loads.L_over_D = v; }},
+      {"points[0].e", [](R& r, double v) { r.points[0].loads.e = v; }},
+      {"points[0].CT_suction", [](R& r, double v) { r.points[0].loads.CT_suction = v; }},
+      {"points[0].CT_chordwise", [](R& r, double v) { r.points[0].loads.CT_chordwise = v; }},
+      {"points[0].CL_vortex_side", [](R& r, double v) { r.points[0].loads.CL_vortex_side = v; }},
+      {"points[0].CM_vortex_side", [](R& r, double v) { r.points[0].loads.CM_vortex_side = v; }},
+      {"points[0].Kv_se", [](R& r, double v) { r.points[0].loads.Kv_se = v; }},
       {"points[0].rcond", [](R& r, double v) { r.points[0].rcond = v; }},
       {"points[0].strips[1].y", [](R& r, double v) { r.points[0].loads.strips[1].y = v; }},
       {"points[0].strips[1].width", [](R& r, double v) { r.points[0].loads.strips[1].width = v; }},
@@ -204,6 +244,11 @@ TEST(Writers, NonFiniteAnywhereIsRefusedByEveryWriter) {
       {"points[0].strips[1].downwash", [](R& r, double v) { r.points[0].loads.strips[1].downwash = v; }},
       {"points[0].strips[1].Kp", [](R& r, double v) { r.points[0].loads.strips[1].kp = v; }},
       {"points[0].strips[1].CL_vortex", [](R& r, double v) { r.points[0].loads.strips[1].cl_vortex = v; }},
+      {"points[0].strips[1].normal_force", [](R& r, double v) { r.points[0].loads.strips[1].normal_force = v; }},
+      {"points[0].strips[1].chordwise_force", [](R& r, double v) { r.points[0].loads.strips[1].thrust = v; }},
+      {"points[0].strips[1].chordwise_force_kept",
+       [](R& r, double v) { r.points[0].loads.strips[1].chordwise_force = v; }},
+      {"points[0].strips[1].suction", [](R& r, double v) { r.points[0].loads.strips[1].suction = v; }},
       {"points[0].wake.residual_deg", [](R& r, double v) { r.points[0].wake.residual_deg = v; }},
       {"points[0].derivatives.dCL_dalpha_per_deg",
        [](R& r, double v) { r.points[0].derivatives->dCL_dalpha_per_deg = v; }},
@@ -214,14 +259,15 @@ TEST(Writers, NonFiniteAnywhereIsRefusedByEveryWriter) {
       {"points[0].derivatives.dCM_ddelta_per_deg[0]",
        [](R& r, double v) { r.points[0].derivatives->dCM_ddelta_per_deg[0] = v; }},
   };
-  // Coverage: the float leaves of the sample's point 0 (34: alpha, h/b, 2
-  // flaps, 10 loads, rcond, 2 strips x 6, residual, 6 derivatives) minus the
-  // second strip's 6 and the 2 derivative array elements not listed, plus
+  // Coverage: the float leaves of the sample's point 0 (52: alpha, h/b, 2
+  // flaps, 10 loads, 10 drag and edge-force coefficients, rcond, 2 strips x
+  // 10, residual, 6 derivatives) minus the first strip's 10 and the 2
+  // derivative array elements not listed, plus
   // geometry (4) and reference (3); the thresholds are constants.
   {
     const nlohmann::json j = io::to_json(full_sample());
     const nlohmann::json& p0 = j.at("points").at(0);
-    EXPECT_EQ(count_float_leaves(p0), 34);
+    EXPECT_EQ(count_float_leaves(p0), 52);
     EXPECT_EQ(count_float_leaves(p0) - count_float_leaves(p0.at("strips").at(0)) - 2 +
                   count_float_leaves(j.at("geometry")) + count_float_leaves(j.at("reference")),
               static_cast<int>(fields.size()))

@@ -61,6 +61,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -80,6 +81,15 @@ struct StripLoad {
   double normal_force = 0.0;    // sum over the strip of the potential normal force N per unit span
   double thrust = 0.0;          // sum over the strip of the chordwise force T per unit span (forward +)
   double le_singularity = 0.0;  // C of the leading-edge singularity (0 unless that suction model is on)
+  // Vortex normal force per unit span Cs of the strip's leading edge,
+  // before its sign (compute_loads; rescaled by the far-field suction
+  // stage, suction.hpp), its sign, and its value for the unit-alpha solution
+  // (Model::zero_alpha_limits at sin a = 0).
+  double suction = 0.0;
+  double suction_sign = 1.0;
+  double suction_unit = 0.0;
+  // Chordwise force per unit span kept in CL and CD (suction.hpp; forward +).
+  double chordwise_force = 0.0;
 };
 
 // Leading-edge singularity of a strip from its first chordwise vortex
@@ -107,6 +117,20 @@ struct Loads {
   // only, CN = sum WEIGHT G cos a and CT = sum WEIGHT G sin a).
   double CN_potential = 0.0;
   double CT_potential = 0.0;
+  // Edge forces and drag (suction.hpp apply_edge_forces, drag_coefficients).
+  double CL_vortex_side = 0.0;  // Lamar's side-edge vortex lift (included in CL_vortex)
+  double CM_vortex_side = 0.0;  // its moment (included in CM_vortex)
+  double Kv_se = 0.0;           // CL_vortex_side / (sin a |sin a| cos a)
+  double CT_suction = 0.0;      // leading-edge suction, its chordwise (thrust) component, forward +
+  double CT_chordwise = 0.0;    // chordwise force kept in CL and CD, forward +
+  double CDi = 0.0;             // near field: CN_potential sin a - CT_potential cos a
+  double CDi_trefftz = 0.0;     // far field (Trefftz plane)
+  double CD = 0.0;              // of the forces in CL (normal C_N and chordwise C_T): C_N sin a - C_T cos a
+  std::optional<double> L_over_D;  // CL / CD; none where CD = 0 (alpha 0 of an uncambered wing)
+  std::optional<double> e;         // CL_trefftz^2 / (pi A CDi_trefftz); none where CDi_trefftz = 0
+  // Per bound vortex (flat index): the potential normal force N per unit
+  // span (compute_loads), for the chordwise pressure force of tilted panels.
+  std::vector<double> panel_normal_force;
   std::vector<StripLoad> strips;
 };
 

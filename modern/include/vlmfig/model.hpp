@@ -14,8 +14,18 @@ namespace vlmfig {
 
 enum class Variant { legacy, reference };
 
+// [model] leading_edge: what the leading edge does with its suction.
+//   sharp: the flow separates at the edge and the suction becomes the
+//          Polhamus vortex force, normal to the plate (the 1990 program's
+//          only edge; the default).
+//   round: the flow stays attached and the suction acts as thrust along
+//          the chord: no vortex lift at any edge (CD = CDi_trefftz for a
+//          flat wing).
+enum class LeadingEdge { sharp, round };
+
 struct Model {
   Variant variant = Variant::legacy;
+  LeadingEdge leading_edge = LeadingEdge::sharp;
 
   // Q1. BIGSUB ILOC 3/4: exact mirror in the inclined ground plane instead of
   // z' = -z - R sin2a cos2a, x' = XSEC - R cos2a.
@@ -115,6 +125,28 @@ struct Model {
   // factorises the row-equilibrated matrix (solver.hpp), so that rcond
   // measures the conditioning, not the ratio of the panel sizes.
   bool cosine_control_points_glauert = false;
+  // Q24. VORTEX (eqs. 2.26-2.28): the suction is summed from the lattice's
+  // local forces, so its total depends on the panel shape (70 deg delta:
+  // Kv 3.43 on 5 x 80, 3.04 on 80 x 20). true: the total is Polhamus's own
+  // far-field balance, C_T = (C_N sin a - CDi_trefftz) / cos a minus the
+  // chordwise pressure force of the tilted (flap, camber) panels, spread
+  // over the span as the strips' leading-edge suction distributes it
+  // (suction.hpp).
+  bool suction_total_from_far_field = false;
+  // Q25. WLIFT/PPITCH: CL_p = C_N cos a drops the whole chordwise force and
+  // CM_p has no chordwise-force moment. true: the chordwise pressure force
+  // of tilted panels (a flap's pressure drag) stays in CL and CD, and every
+  // force's moment about the reference point (x = CMOM, z = 0) is in CM,
+  // including the chordwise forces' moment about the reference height
+  // (dihedral, camber, flaps); only the edge suction is what the analogy
+  // rotates (suction.hpp).
+  bool chordwise_force_in_lift_and_moment = false;
+  // Q26. VORTEX: only the leading edge has a vortex; a side edge (a tip with
+  // chord: rectangles, cropped deltas) has none. true: Lamar's augmented
+  // vortex lift (NASA TR R-428, TN D-7921): the side-edge suction is the
+  // spanwise Kutta-Joukowski force on the tip chord's bound legs, turned
+  // normal to the plate at the tip (CL_vortex_side, Kv_se; suction.hpp).
+  bool side_edge_vortex_lift = false;
 };
 
 Model model_preset(Variant v) noexcept;
@@ -129,5 +161,6 @@ struct ModelSwitch {
 std::span<const ModelSwitch> model_switches() noexcept;
 
 std::string_view to_string(Variant v) noexcept;
+std::string_view to_string(LeadingEdge e) noexcept;
 
 }  // namespace vlmfig

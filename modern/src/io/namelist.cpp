@@ -45,6 +45,8 @@ std::vector<ValidationIssue> fortran_port_issues(const Case& c) {
     for (const auto& s : model_switches())
       if (c.model.*(s.member))
         bad("model." + std::string(s.key), "true", "the Fortran port has only the legacy behaviour (false)");
+  if (c.model.leading_edge != LeadingEdge::sharp)
+    bad("model.leading_edge", "\"round\"", "the Fortran port has only the 1990 sharp leading edge");
   if (c.planform.shape != PlanformKind::delta)
     bad("planform.shape", c.planform.shape == PlanformKind::trapezoid ? "\"trapezoid\"" : "\"elliptic\"",
         "the Fortran port has the 1990 delta-family planform only (shape = \"delta\")");

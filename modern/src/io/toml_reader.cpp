@@ -312,7 +312,7 @@ void read_surface(const toml::table& t, SurfaceShape& sh) {
 
 void read_model(const toml::table& t, Model& m) {
   const std::string s = "model";
-  std::vector<std::string> allowed{"variant", "method"};  // method: read by read_method
+  std::vector<std::string> allowed{"variant", "method", "leading_edge"};  // method: read by read_method
   for (const auto& sw : model_switches()) allowed.emplace_back(sw.key);
   check_keys(t, s, allowed);
   if (const toml::node* v = t.get("variant")) {
@@ -323,6 +323,12 @@ void read_model(const toml::table& t, Model& m) {
   }
   for (const auto& sw : model_switches())
     if (const toml::node* v = t.get(sw.key)) m.*(sw.member) = get_bool(*v, join(s, sw.key));
+  if (const toml::node* v = t.get("leading_edge")) {
+    const std::string e = get_string(*v, "model.leading_edge");
+    if (e == "sharp") m.leading_edge = LeadingEdge::sharp;
+    else if (e == "round") m.leading_edge = LeadingEdge::round;
+    else throw CaseError(ValidationIssue{"model.leading_edge", "must be \"sharp\" or \"round\"", "\"" + e + "\""});
+  }
 }
 
 // [model] method (the engine; Case::method, not a Model switch).

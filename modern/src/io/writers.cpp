@@ -51,6 +51,21 @@ nlohmann::json point_to_json(const PointResult& p) {
   o["Kv"] = p.loads.Kv;
   o["CN_potential"] = p.loads.CN_potential;
   o["CT_potential"] = p.loads.CT_potential;
+  if (!p.lifting_line) {
+    // Drag and the edge forces (suction.hpp); the lifting line writes its own
+    // CDi and CDi_trefftz (add_lifting_line).
+    const auto opt = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
+    o["CD"] = p.loads.CD;
+    o["CDi"] = p.loads.CDi;
+    o["CDi_trefftz"] = p.loads.CDi_trefftz;
+    o["L_over_D"] = opt(p.loads.L_over_D);  // null where CD = 0
+    o["e"] = opt(p.loads.e);                // null where CDi_trefftz = 0
+    o["CT_suction"] = p.loads.CT_suction;
+    o["CT_chordwise"] = p.loads.CT_chordwise;
+    o["CL_vortex_side"] = p.loads.CL_vortex_side;
+    o["CM_vortex_side"] = p.loads.CM_vortex_side;
+    o["Kv_se"] = p.loads.Kv_se;
+  }
   // 0 = not estimated (the Fortran solver reports none).
   o["rcond"] = p.rcond > 0.0 || !std::isfinite(p.rcond) ? json(p.rcond) : json(nullptr);
   json strips = json::array();
@@ -60,7 +75,11 @@ nlohmann::json point_to_json(const PointResult& p) {
                       {"circulation", st.circulation},
                       {"downwash", st.downwash},
                       {"Kp", st.kp},
-                      {"CL_vortex", st.cl_vortex}});
+                      {"CL_vortex", st.cl_vortex},
+                      {"normal_force", st.normal_force},
+                      {"chordwise_force", st.thrust},
+                      {"chordwise_force_kept", st.chordwise_force},
+                      {"suction", st.suction}});
   o["strips"] = strips;
   if (p.lifting_line) add_lifting_line(o, *p.lifting_line);
   o["wake"] = {{"model", std::string(to_string(p.wake.model))},
@@ -182,13 +201,41 @@ PointResult point_from_json(const nlohmann::json& j) {
   l.Kv = dbl(j, "Kv", wi);
   if (j.contains("CN_potential")) l.CN_potential = dbl(j, "CN_potential", wi);
   if (j.contains("CT_potential")) l.CT_potential = dbl(j, "CT_potential", wi);
+  const auto opt_dbl = [&](const char* k, double& v) {
+    if (j.contains(k)) v = dbl(j, k, wi);
+  };
+  const auto opt_nullable = [&](const char* k, std::optional<double>& v) {
+    if (j.contains(k) && !j.at(k).is_null()) v = dbl(j, k, wi);
+  };
+  if (!j.contains("lifting_line")) {
+    opt_dbl("CD", l.CD);
+    opt_dbl("CDi", l.CDi);
+    opt_dbl("CDi_trefftz", l.CDi_trefftz);
+    opt_nullable("L_over_D", l.L_over_D);
+    opt_nullable("e", l.e);
+    opt_dbl("CT_suction", l.CT_suction);
+    opt_dbl("CT_chordwise", l.CT_chordwise);
+    opt_dbl("CL_vortex_side", l.CL_vortex_side);
+    opt_dbl("CM_vortex_side", l.CM_vortex_side);
+    opt_dbl("Kv_se", l.Kv_se);
+  }
   p.rcond = at(j, "rcond", wi).is_null() ? 0.0 : dbl(j, "rcond", wi);
   const auto& strips = at(j, "strips", wi);
   if (!strips.is_array()) throw std::runtime_error(wi + ".strips: expected an array");
   for (const auto& s : strips) {
     const std::string ws = wi + ".strips[]";
-    l.strips.push_back({dbl(s, "y", ws), dbl(s, "width", ws), dbl(s, "circulation", ws), dbl(s, "downwash", ws),
-                        dbl(s, "Kp", ws), dbl(s, "CL_vortex", ws), 0.0, 0.0, 0.0});
+    StripLoad st;
+    st.y = dbl(s, "y", ws);
+    st.width = dbl(s, "width", ws);
+    st.circulation = dbl(s, "circulation", ws);
+    st.downwash = dbl(s, "downwash", ws);
+    st.kp = dbl(s, "Kp", ws);
+    st.cl_vortex = dbl(s, "CL_vortex", ws);
+    if (s.contains("normal_force")) st.normal_force = dbl(s, "normal_force", ws);
+    if (s.contains("chordwise_force")) st.thrust = dbl(s, "chordwise_force", ws);
+    if (s.contains("chordwise_force_kept")) st.chordwise_force = dbl(s, "chordwise_force_kept", ws);
+    if (s.contains("suction")) st.suction = dbl(s, "suction", ws);
+    l.strips.push_back(st);
   }
   const auto& wk = at(j, "wake", wi);
   const auto& model = at(wk, "model", wi + ".wake");
@@ -309,7 +356,9 @@ std::string write_csv(const Result& r) {
   if (d_alpha) os << ",dCL_dalpha_per_deg,dCM_dalpha_per_deg";
   for (std::size_t f = 0; f < d_flaps; ++f) os << ",dCL_ddelta" << f << "_per_deg,dCM_ddelta" << f << "_per_deg";
   const bool ll = r.method == Method::lifting_line;  // lifting-line columns at the end
-  os << (ll ? ",CDi,CDi_trefftz,CD_profile,newton_iterations,newton_converged\n" : "\n");
+  // Drag columns of the vortex lattice (the lifting line has its own).
+  os << (ll ? ",CDi,CDi_trefftz,CD_profile,newton_iterations,newton_converged\n"
+            : ",CD,CDi,CDi_trefftz,L_over_D,e,CL_vortex_side,Kv_se\n");
   for (const PointResult& p : r.points) {
     os << num(p.point.alpha_deg) << "," << (p.point.height_over_span ? num(*p.point.height_over_span) : "");
     for (double d : p.point.flap_deflections_deg) os << "," << num(d);
@@ -334,6 +383,9 @@ std::string write_csv(const Result& r) {
          << (q.converged ? "true" : "false");
     } else if (ll) {
       os << ",,,,,";
+    } else {
+      os << "," << num(l.CD) << "," << num(l.CDi) << "," << num(l.CDi_trefftz) << "," << opt(l.L_over_D) << ","
+         << opt(l.e) << "," << num(l.CL_vortex_side) << "," << num(l.Kv_se);
     }
     os << "\n";
   }
@@ -350,8 +402,10 @@ std::string write_table(const Result& r) {
                 r.geometry.span, r.geometry.area, r.geometry.aspect_ratio, r.geometry.mean_chord, r.reference_chord,
                 r.moment_x);
   os << buf;
-  std::snprintf(buf, sizeof buf, "%8s %8s %-14s %9s %9s %9s %9s %9s %9s %8s %8s %-14s\n", "alpha", "h/b", "flaps",
-                "CL_p", "CL_v", "CL", "CM_p", "CM_v", "CM", "Kp", "Kv", "wake");
+  const bool ll = r.method == Method::lifting_line;  // its drag is on a line of its own
+  std::snprintf(buf, sizeof buf, "%8s %8s %-14s %9s %9s %9s %9s %9s %9s %8s %8s %9s %8s %-14s\n", "alpha", "h/b",
+                "flaps", "CL_p", "CL_v", "CL", "CM_p", "CM_v", "CM", "Kp", "Kv", ll ? "-" : "CD", ll ? "-" : "L/D",
+                "wake");
   os << buf;
   for (const PointResult& p : r.points) {
     std::string fl;
@@ -368,9 +422,12 @@ std::string write_table(const Result& r) {
     std::snprintf(wk, sizeof wk, "%s %d%s", std::string(to_string(p.wake.model)).c_str(), p.wake.iterations,
                   p.wake.converged || p.wake.model == WakeModel::flat ? "" : " (trunc.)");  // flat: not iterated
     const Loads& l = p.loads;
-    std::snprintf(buf, sizeof buf, "%8.3f %8s %-14s %9.4f %9.4f %9.4f %9.4f %9.4f %9.4f %8.4f %8.4f %-14s\n",
+    char cd[32] = "-", ld[32] = "-";
+    if (!ll) std::snprintf(cd, sizeof cd, "%.5f", l.CD);
+    if (!ll && l.L_over_D) std::snprintf(ld, sizeof ld, "%.3f", *l.L_over_D);
+    std::snprintf(buf, sizeof buf, "%8.3f %8s %-14s %9.4f %9.4f %9.4f %9.4f %9.4f %9.4f %8.4f %8.4f %9s %8s %-14s\n",
                   p.point.alpha_deg, hb, fl.c_str(), l.CL_potential, l.CL_vortex, l.CL, l.CM_potential, l.CM_vortex,
-                  l.CM, l.Kp, l.Kv, wk);
+                  l.CM, l.Kp, l.Kv, cd, ld, wk);
     os << buf;
     if (p.lifting_line) {
       const LiftingLineRecord& q = *p.lifting_line;

@@ -18,6 +18,7 @@ using nlohmann::json;
 
 struct Pt {
   double alpha = 0, CL = 0, CLp = 0, CLv = 0, CM = 0;
+  std::optional<double> CD, CDi_trefftz;  // absent in results without drag (older or lifting-line)
   std::optional<double> hb;
   std::vector<double> flaps;
   std::vector<double> dCL_ddelta, dCM_ddelta;  // empty when absent
@@ -43,6 +44,8 @@ std::vector<Pt> read_points(const json& doc) {
     q.CLp = num(p, "CL_potential", i);
     q.CLv = num(p, "CL_vortex", i);
     q.CM = num(p, "CM", i);
+    if (p.contains("CD") && p.at("CD").is_number()) q.CD = p.at("CD").get<double>();
+    if (p.contains("CDi_trefftz") && p.at("CDi_trefftz").is_number()) q.CDi_trefftz = p.at("CDi_trefftz").get<double>();
     if (p.contains("height_over_span") && p.at("height_over_span").is_number())
       q.hb = p.at("height_over_span").get<double>();
     if (p.contains("flap_deflections_deg") && p.at("flap_deflections_deg").is_array())
@@ -325,9 +328,46 @@ PlotSet make_sweep_plots(const json& doc, const PlotOptions& opt) {
                           g(r.at("chord").get<double>()) + " (case length unit), points in order of alpha");
     }
     set.files["cm_cl.svg"] = render_svg(m);
+
+    // drag_polar.svg: CL against CD (with the edge model of the result) and
+    // against the Trefftz-plane induced drag (attached flow).
+    const bool have_drag =
+        std::all_of(pts.begin(), pts.end(), [](const Pt& q) { return q.CD.has_value() && q.CDi_trefftz.has_value(); });
+    if (have_drag) {
+      Figure d;
+      d.title = title_of(opt, "drag polar");
+      Panel pd;
+      pd.id = "CL_CD";
+      pd.title = "CL vs CD (solid) and CL vs CDi_trefftz (dashed)";
+      pd.x_label = "CD";
+      pd.y_label = "CL";
+      for (const auto& [key, idx] : settings) {
+        Series s, t;
+        s.id = setting_id(key);
+        s.label = setting_label(key) + ", CD";
+        t.id = setting_id(key) + "_trefftz";
+        t.label = setting_label(key) + ", CDi_trefftz";
+        t.dashed = true;
+        for (std::size_t i : sorted_by_alpha(idx)) {
+          s.x.push_back(*pts[i].CD);
+          s.y.push_back(pts[i].CL);
+          t.x.push_back(*pts[i].CDi_trefftz);
+          t.y.push_back(pts[i].CL);
+        }
+        pd.series.push_back(std::move(s));
+        pd.series.push_back(std::move(t));
+      }
+      d.panels.push_back(std::move(pd));
+      d.notes.push_back("CD = C_N sin a - C_T cos a of the forces in CL (a sharp edge's suction turned into vortex "
+                        "lift normal to the plate; a round edge's kept as thrust), points in order of alpha");
+      set.files["drag_polar.svg"] = render_svg(d);
+    } else {
+      set.skipped.push_back("drag_polar.svg: the result has no CD (written before issue 23, or a lifting line)");
+    }
   } else {
     set.skipped.push_back("cl_alpha.svg: no flap/height setting has more than one alpha");
     set.skipped.push_back("cm_cl.svg: no flap/height setting has more than one alpha");
+    set.skipped.push_back("drag_polar.svg: no flap/height setting has more than one alpha");
   }
 
   // ground_effect.svg

@@ -7,6 +7,7 @@
 //                           series per (h/b, flap setting); measured CL of a
 //                           matching experimental data set as markers
 //   cm_cl.svg               CM vs CL, same series
+//   drag_polar.svg          CL vs CD and vs CDi_trefftz, same series
 //   ground_effect.svg       Delta CL and Delta CM vs h/b, one series per
 //                           (alpha, flap setting), relative to the free-air
 //                           point of that alpha and setting, else to its

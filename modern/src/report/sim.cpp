@@ -48,6 +48,7 @@ std::string Spec::key() const {
                   ";it=" + (max_iterations ? std::to_string(*max_iterations) : "-") + ";a=" + list(alpha_deg) + ";h=" + list(heights) +
                   ";flap=" + (te_flap ? list(flap_deg) + (flap_hinge_local_chord ? "local" : "") : "none") + ";flip=";
   for (const auto& f : flip_switches) k += f + ",";
+  if (rectangle_aspect_ratio) k += ";rect=" + g17(*rectangle_aspect_ratio);
   return k;
 }
 
@@ -68,6 +69,13 @@ Case Spec::to_case(Engine e) const {
   c.flight.alpha_deg = alpha_deg;
   c.flight.height_over_span = heights;
   c.reference.chord = 1.0;
+  if (rectangle_aspect_ratio) {
+    c.planform.shape = PlanformKind::trapezoid;
+    c.planform.span = *rectangle_aspect_ratio;
+    c.planform.tip_chord = c.planform.root_chord;
+    c.planform.leading_edge_sweep_deg = {0.0};
+    c.planform.trailing_edge_sweep_deg = {0.0};
+  }
   if (te_flap) {
     Flap f;
     f.edge = FlapEdge::trailing;

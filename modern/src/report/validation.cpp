@@ -465,6 +465,75 @@ void compare_wide_peer(const DataSet& ds, const std::vector<RowClass>& cls, Runn
   }
 }
 
+// ------------------------------------------------- peer, rectangular (Lamar)
+// Lamar & Gloss TN D-7921 Table III: Kp, Kv_le and Kv_se of flat rectangles
+// (issue 23: the side edge, Model::side_edge_vortex_lift). Each row's
+// rectangle on a 20 x 20 cosine lattice, flat wake, free air, alpha 10 deg
+// (flat wake: the factors do not depend on alpha). Only the modern engines
+// take a rectangle (the port has the 1990 delta planform); the legacy
+// variant has no side-edge term (Kv_se 0).
+void compare_rectangular(const DataSet& ds, const std::vector<RowClass>& cls, Runner& runner,
+                         DataSetComparison& out) {
+  const std::string car = column_with_quantity(ds, "aspect_ratio");
+  out.x_name = "A";
+  out.method = "each row's rectangle (trapezoid, tip chord = root chord), 20 x 20 cosine lattice, free air, flat "
+               "wake, alpha 10 deg; Kv = the leading-edge factor, Kv_se = Lamar's side-edge factor "
+               "(suction.hpp: the tip legs' Kutta-Joukowski side force turned normal to the plate)";
+  out.tolerance = "tol = the data set's stated uncertainty + " + std::string(kPeerAllowanceReason);
+  for (Engine e : kEngines) {
+    EngineRun run;
+    run.engine = e;
+    run.setup = "20 x 20 cosine, flat wake";
+    std::string why;
+    if (e == Engine::port) {
+      run.note = "not run: the Fortran port has the 1990 delta planform only";
+      finish_run(run, run.note, out);
+      continue;
+    }
+    for (std::size_t r = 0; r < ds.rows.size(); ++r) {
+      if (cls[r].status == RowStatus::excluded) continue;
+      const auto A = number(ds.rows[r], car);
+      if (!A) continue;
+      for (const std::string col : {"Kp", "Kv_le", "Kv_se"}) {
+        const auto d = number(ds.rows[r], col);
+        if (!d) continue;
+        Spec s;
+        s.rectangle_aspect_ratio = *A;
+        s.chordwise = 20;
+        s.spanwise = 20;
+        s.spacing = Spacing::cosine;
+        s.wake = WakeModel::flat;
+        s.alpha_deg = {10.0};
+        auto value = [&](const Loads& L) { return col == "Kp" ? L.Kp : col == "Kv_le" ? L.Kv : L.Kv_se; };
+        const auto& res = runner.get(e, s);
+        ComparedPoint p;
+        p.disc = row_study(s.chordwise, s.spanwise, [&](int nc, int ns) -> std::optional<double> {
+          Spec t = s;
+          t.chordwise = nc;
+          t.spanwise = ns;
+          const auto& tr = runner.get(e, t);
+          if (!tr[0].ok) return std::nullopt;
+          return value(tr[0].loads);
+        });
+        p.wake = wake_text(res[0].wake);
+        p.group = col + " (20x20 cosine)";
+        p.label = "A=" + cell(ds.rows[r], car) + " " + col;
+        p.x = *A;
+        p.data = *d;
+        p.ok = res[0].ok;
+        p.model = value(res[0].loads);
+        const std::string q = col == "Kp" ? "Kp" : col;
+        p.data_unc = unc(ds, q, *d);
+        p.tol = p.data_unc + peer_allowance(q) * std::fabs(*d);
+        p.separate = cls[r].status == RowStatus::separate;
+        p.separate_rule = rule_text(ds, cls[r]);
+        run.points.push_back(p);
+      }
+    }
+    finish_run(run, why, out);
+  }
+}
+
 // ------------------------------------------------------------ peer, long (AVL)
 bool is_long_peer(const DataSet& ds) {
   return ds.kind == "peer_program" && ds.layout == "long" && !ds.quantity_column.empty() &&
@@ -887,11 +956,7 @@ DataSetComparison compare_dataset(const DataSet& ds, Runner& runner, const std::
   } else if (ds.kind == "closed_form") {
     compare_closed_form(ds, cls, runner, out);
   } else if (ds.geometry.count("planform") && ds.geometry.at("planform") == "rectangular") {
-    out.not_compared =
-        "rectangular planform: not expressible in VLM-FIG's planform input (a tip is where the leading edge "
-        "reaches the trailing edge; tip_chord must be below the root chord), and VLM-FIG has no side-edge "
-        "vortex term for Kv_se. Discovered and classified only (its Kp is checked against a hand-made rectangular "
-        "lattice in tests/unit/analytic_test.cpp)";
+    compare_rectangular(ds, cls, runner, out);
   } else {
     out.not_compared = "no comparison is defined for this data set's kind/quantities; it was discovered and its "
                        "rules applied (row counts above)";

@@ -43,6 +43,9 @@ struct Spec {
   // chord, (0.88, 0)-(0.88 + 0.12 * 0.95, 0.95 s) (validation_data/avl_3p40_delta70).
   bool flap_hinge_local_chord = false;
   std::vector<double> flap_deg{0.0};  // used when te_flap
+  // Set: a flat rectangular wing of this aspect ratio (trapezoid, span = A,
+  // both chords 1) instead of the delta family (Lamar & Gloss Table III).
+  std::optional<double> rectangle_aspect_ratio;
   // Model switches flipped relative to the engine's preset (effect tables).
   std::vector<std::string> flip_switches;
 

@@ -34,6 +34,11 @@ void add_lifting_line(nlohmann::json& o, const LiftingLineRecord& ll) {
 }
 }  // namespace
 
+// Written by point_to_json for the vortex lattice; the port has none of them.
+constexpr const char* kModernOnlyKeys[] = {"CD",         "CDi",          "CDi_trefftz",    "L_over_D",
+                                           "e",          "CT_suction",   "CT_chordwise",   "CL_vortex_side",
+                                           "CM_vortex_side", "Kv_se"};
+
 nlohmann::json point_to_json(const PointResult& p) {
   using nlohmann::json;
   json o;
@@ -127,6 +132,10 @@ nlohmann::json to_json(const Result& r, const ResultMeta& meta) {
   j["rcond_thresholds"] = {{"warn_below", kRcondWarnBelow}, {"error_below", DenseSolver::kMinRcond}};
   json pts = json::array();
   for (const PointResult& p : r.points) pts.push_back(point_to_json(p));
+  // The Fortran port computes no drag and no edge forces: not written as 0.
+  if (r.solver == "fortran")
+    for (json& p : pts)
+      for (const char* k : kModernOnlyKeys) p.erase(k);
   j["points"] = pts;
   return j;
 }
@@ -201,9 +210,11 @@ PointResult point_from_json(const nlohmann::json& j) {
   l.Kv = dbl(j, "Kv", wi);
   if (j.contains("CN_potential")) l.CN_potential = dbl(j, "CN_potential", wi);
   if (j.contains("CT_potential")) l.CT_potential = dbl(j, "CT_potential", wi);
-  const auto opt_dbl = [&](const char* k, double& v) {
-    if (j.contains(k)) v = dbl(j, k, wi);
+  // Keys added with issue 23: absent in older results.
+  const auto optional_number = [](const nlohmann::json& o, const char* k, const std::string& w, double& v) {
+    if (o.contains(k)) v = dbl(o, k, w);
   };
+  const auto opt_dbl = [&](const char* k, double& v) { optional_number(j, k, wi, v); };
   const auto opt_nullable = [&](const char* k, std::optional<double>& v) {
     if (j.contains(k) && !j.at(k).is_null()) v = dbl(j, k, wi);
   };
@@ -231,10 +242,11 @@ PointResult point_from_json(const nlohmann::json& j) {
     st.downwash = dbl(s, "downwash", ws);
     st.kp = dbl(s, "Kp", ws);
     st.cl_vortex = dbl(s, "CL_vortex", ws);
-    if (s.contains("normal_force")) st.normal_force = dbl(s, "normal_force", ws);
-    if (s.contains("chordwise_force")) st.thrust = dbl(s, "chordwise_force", ws);
-    if (s.contains("chordwise_force_kept")) st.chordwise_force = dbl(s, "chordwise_force_kept", ws);
-    if (s.contains("suction")) st.suction = dbl(s, "suction", ws);
+    for (const auto& [k, v] : {std::pair<const char*, double*>{"normal_force", &st.normal_force},
+                               {"chordwise_force", &st.thrust},
+                               {"chordwise_force_kept", &st.chordwise_force},
+                               {"suction", &st.suction}})
+      optional_number(s, k, ws, *v);
     l.strips.push_back(st);
   }
   const auto& wk = at(j, "wake", wi);
@@ -383,6 +395,8 @@ std::string write_csv(const Result& r) {
          << (q.converged ? "true" : "false");
     } else if (ll) {
       os << ",,,,,";
+    } else if (r.solver == "fortran") {
+      os << ",,,,,,,";  // the port computes no drag
     } else {
       os << "," << num(l.CD) << "," << num(l.CDi) << "," << num(l.CDi_trefftz) << "," << opt(l.L_over_D) << ","
          << opt(l.e) << "," << num(l.CL_vortex_side) << "," << num(l.Kv_se);
@@ -423,8 +437,9 @@ std::string write_table(const Result& r) {
                   p.wake.converged || p.wake.model == WakeModel::flat ? "" : " (trunc.)");  // flat: not iterated
     const Loads& l = p.loads;
     char cd[32] = "-", ld[32] = "-";
-    if (!ll) std::snprintf(cd, sizeof cd, "%.5f", l.CD);
-    if (!ll && l.L_over_D) std::snprintf(ld, sizeof ld, "%.3f", *l.L_over_D);
+    const bool drag = !ll && r.solver != "fortran";  // the port computes no drag
+    if (drag) std::snprintf(cd, sizeof cd, "%.5f", l.CD);
+    if (drag && l.L_over_D) std::snprintf(ld, sizeof ld, "%.3f", *l.L_over_D);
     std::snprintf(buf, sizeof buf, "%8.3f %8s %-14s %9.4f %9.4f %9.4f %9.4f %9.4f %9.4f %8.4f %8.4f %9s %8s %-14s\n",
                   p.point.alpha_deg, hb, fl.c_str(), l.CL_potential, l.CL_vortex, l.CL, l.CM_potential, l.CM_vortex,
                   l.CM, l.Kp, l.Kv, cd, ld, wk);

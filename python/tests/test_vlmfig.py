@@ -136,13 +136,21 @@ class RunTest(unittest.TestCase):
                 self.assertEqual(len(r["points"]), n)
                 a = r["arrays"]
                 for k in ["alpha_deg", "height_over_span", "CL_potential", "CL_vortex", "CL", "CM_potential",
-                          "CM_vortex", "CM", "Kp", "Kv", "wake_residual_deg"]:
+                          "CM_vortex", "CM", "Kp", "Kv", "wake_residual_deg", "CD", "CDi", "CDi_trefftz",
+                          "CL_vortex_side", "Kv_se"]:
                     self.assertEqual(a[k].dtype, np.float64, k)
                     self.assertEqual(a[k].shape, (n,), k)
                     np.testing.assert_array_equal(a[k][~a["free_air"]] if k == "height_over_span" else a[k],
                                                   [p[k] if k in p else p["wake"]["residual_deg"]
                                                    for p in r["points"]
                                                    if k != "height_over_span" or p[k] is not None], err_msg=k)
+                # L/D and e: NaN in the arrays exactly where the point list has None.
+                for k in ["L_over_D", "e"]:
+                    for i, p in enumerate(r["points"]):
+                        if p[k] is None:
+                            self.assertTrue(np.isnan(a[k][i]), k)
+                        else:
+                            self.assertEqual(a[k][i], p[k], k)
                 self.assertEqual(a["free_air"].dtype, np.bool_)
                 self.assertEqual(a["wake_iterations"].dtype, np.int64)
                 self.assertEqual(a["flap_deflections_deg"].shape, (n, nflaps))

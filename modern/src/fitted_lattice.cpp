@@ -203,24 +203,14 @@ Lattice build_fitted_lattice(const PlanformGeometry& g, const LatticeOptions& op
     parts_of[act] = p;
   }
 
-  lat.nchord = nc;
-  lat.nspan = ns;
-  const std::size_t n = static_cast<std::size_t>(nc) * static_cast<std::size_t>(ns);
-  lat.control.resize(n);
-  lat.left.resize(n);
-  lat.right.resize(n);
+  lat.allocate(nc, ns);
+  const std::size_t n = lat.size();
   lat.corner_left.resize(n);
   lat.corner_right.resize(n);
   lat.knee.assign(n, 0);
   lat.panel_flap.assign(n, -1);
-  lat.dzdx.assign(n, 0.0);
   lat.vortex_chord_fraction.assign(n, 0.0);
   lat.control_chord_fraction.assign(n, 0.0);
-  lat.te_left.resize(static_cast<std::size_t>(ns));
-  lat.te_right.resize(static_cast<std::size_t>(ns));
-  lat.strip_width.resize(static_cast<std::size_t>(ns));
-  lat.strip_y.resize(static_cast<std::size_t>(ns));
-  lat.strip_chord.resize(static_cast<std::size_t>(ns));
   for (int i = 0; i < ns; ++i) {
     const std::size_t ii = static_cast<std::size_t>(i);
     const Parts& p = parts_of.at(active[ii]);

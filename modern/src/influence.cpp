@@ -46,6 +46,26 @@ struct LegPiece {
   std::size_t m;
 };
 
+// The pieces of a strip's two lines summed per m in line order (one piece
+// per m without knees: assigned, so the listing's sums are unchanged);
+// value(j, left) is piece j's contribution.
+template <class T, class Value>
+void bin_pieces(const std::vector<LegPiece>& pieces, std::vector<T>& bin_l, std::vector<T>& bin_r, Value&& value) {
+  std::size_t last = bin_l.size();
+  for (std::size_t j = 0; j < pieces.size(); ++j) {
+    const T vl = value(j, true), vr = value(j, false);
+    const std::size_t mm = pieces[j].m;
+    if (mm != last) {
+      bin_l[mm] = vl;
+      bin_r[mm] = vr;
+    } else {
+      bin_l[mm] += vl;
+      bin_r[mm] += vr;
+    }
+    last = mm;
+  }
+}
+
 std::vector<LegPiece> wing_line(const Lattice& lat, int i, bool left) {
   const std::size_t ii = static_cast<std::size_t>(i);
   std::vector<Vec3> nodes;
@@ -149,21 +169,9 @@ InfluenceAssembler::InfluenceAssembler(const Lattice& lat, const ImageSet& image
     for (int i = 0; i < lat.nspan; ++i) {
       const auto& ll = lines_l[static_cast<std::size_t>(i)];
       const auto& lr = lines_r[static_cast<std::size_t>(i)];
-      // Pieces of one m summed in line order (one piece each without knees).
-      std::size_t last = static_cast<std::size_t>(nc);
-      for (std::size_t j = 0; j < ll.size(); ++j) {
-        const Vec3 vl = imaged_segment_velocity(ll[j].seg, p, images_, kInfluenceCutoffs);
-        const Vec3 vr = imaged_segment_velocity(lr[j].seg, p, images_, kInfluenceCutoffs);
-        const std::size_t mm = ll[j].m;
-        if (mm != last) {
-          bin_l[mm] = vl;
-          bin_r[mm] = vr;
-        } else {
-          bin_l[mm] += vl;
-          bin_r[mm] += vr;
-        }
-        last = mm;
-      }
+      bin_pieces(ll, bin_l, bin_r, [&](std::size_t j, bool left) {
+        return imaged_segment_velocity((left ? ll : lr)[j].seg, p, images_, kInfluenceCutoffs);
+      });
       suffix_l[static_cast<std::size_t>(nc)] = {};
       suffix_r[static_cast<std::size_t>(nc)] = {};
       for (int m = nc - 1; m >= 0; --m) {
@@ -506,19 +514,8 @@ FastInfluence::FastInfluence(const Lattice& lat, const ImageSet& images, std::sp
       const auto& pl = lines_l[i];
       const std::size_t np = pl.size();
       batch_each_normal(b, strip_begin[i], strip_begin[i + 1], p, normals_[r], cut_, each);
-      std::size_t last = ncs;
-      for (std::size_t j = 0; j < np; ++j) {
-        const std::size_t mm = pl[j].m;
-        const double vl = imaged((ncs + j) * ni), vr = imaged((ncs + np + j) * ni);
-        if (mm != last) {
-          bin_l[mm] = vl;
-          bin_r[mm] = vr;
-        } else {
-          bin_l[mm] += vl;
-          bin_r[mm] += vr;
-        }
-        last = mm;
-      }
+      bin_pieces(pl, bin_l, bin_r,
+                 [&](std::size_t j, bool left) { return imaged((ncs + (left ? 0 : np) + j) * ni); });
       for (std::size_t m = ncs; m-- > 0;) {
         suf_l[m] = suf_l[m + 1] + bin_l[m];
         suf_r[m] = suf_r[m + 1] + bin_r[m];

@@ -9,22 +9,26 @@
 
 namespace vlmfig {
 
+void Lattice::allocate(int nc, int ns) {
+  nchord = nc;
+  nspan = ns;
+  const std::size_t n = static_cast<std::size_t>(nc) * static_cast<std::size_t>(ns);
+  control.resize(n);
+  left.resize(n);
+  right.resize(n);
+  dzdx.assign(n, 0.0);  // SLOPE
+  te_left.resize(static_cast<std::size_t>(ns));
+  te_right.resize(static_cast<std::size_t>(ns));
+  strip_width.resize(static_cast<std::size_t>(ns));
+  strip_y.resize(static_cast<std::size_t>(ns));
+  strip_chord.resize(static_cast<std::size_t>(ns));
+}
+
 Lattice build_lattice(const PlanformGeometry& g, const LatticeOptions& opt) {
   Lattice lat;
   const int nc = opt.chordwise;
   const int ns = opt.spanwise;
-  lat.nchord = nc;
-  lat.nspan = ns;
-  const std::size_t n = static_cast<std::size_t>(nc) * static_cast<std::size_t>(ns);
-  lat.control.resize(n);
-  lat.left.resize(n);
-  lat.right.resize(n);
-  lat.dzdx.assign(n, 0.0);  // SLOPE
-  lat.te_left.resize(static_cast<std::size_t>(ns));
-  lat.te_right.resize(static_cast<std::size_t>(ns));
-  lat.strip_width.resize(static_cast<std::size_t>(ns));
-  lat.strip_y.resize(static_cast<std::size_t>(ns));
-  lat.strip_chord.resize(static_cast<std::size_t>(ns));
+  lat.allocate(nc, ns);
   for (int k = 0; k < nc; ++k) {
     const double a = opt.spacing == Spacing::uniform
                          ? static_cast<double>(k) / nc

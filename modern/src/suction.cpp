@@ -8,17 +8,35 @@ namespace vlmfig {
 
 namespace {
 constexpr double kPi = std::numbers::pi;
+// Tip chords below this (root chords) are a pointed tip: round-off of the
+// planform's closing point.
+constexpr double kPointedTip = 1e-9;
 
 // Tip strip's outboard line on the wing: the right ends of its bound
-// vortices, then its trailing-edge point.
-std::vector<Vec3> side_edge_nodes(const Lattice& lat) {
-  std::vector<Vec3> n;
-  if (lat.nspan == 0) return n;
+// vortices, bending through the panel corners at a hinge (Lattice::knee,
+// as the trailing legs do: influence.hpp), then its trailing-edge point;
+// carry[m] is the last chordwise panel whose circulation segment m carries.
+struct EdgeLine {
+  std::vector<Vec3> nodes;
+  std::vector<int> carry;
+};
+EdgeLine side_edge_line(const Lattice& lat) {
+  EdgeLine e;
+  if (lat.nspan == 0) return e;
   const int tip = lat.nspan - 1;
-  for (int k = 0; k < lat.nchord; ++k) n.push_back(lat.right[lat.index(k, tip)]);
-  n.push_back(lat.te_right[static_cast<std::size_t>(tip)]);
-  return n;
+  for (int k = 0; k < lat.nchord; ++k) {
+    const std::size_t id = lat.index(k, tip);
+    if (k > 0 && !lat.knee.empty() && lat.knee[id]) {
+      e.nodes.push_back(lat.corner_right[id]);
+      e.carry.push_back(k - 1);
+    }
+    e.nodes.push_back(lat.right[id]);
+    e.carry.push_back(k);
+  }
+  e.nodes.push_back(lat.te_right[static_cast<std::size_t>(tip)]);
+  return e;
 }
+std::vector<Vec3> side_edge_nodes(const Lattice& lat) { return side_edge_line(lat).nodes; }
 
 struct SideEdgeForce {
   double cn = 0.0;  // normal-force coefficient of the side-edge vortex (both halves)
@@ -30,7 +48,11 @@ struct SideEdgeForce {
 SideEdgeForce side_edge_force(const Lattice& lat, const PlanformGeometry& g, const Eigen::VectorXd& gamma,
                               Vec3 vinf, std::span<const Vec3> vel, double moment_x, bool sign_follows_loading) {
   SideEdgeForce out;
-  const std::vector<Vec3> nodes = side_edge_nodes(lat);
+  // A pointed tip has no side edge (its legs meet in one point, where the
+  // induced velocity is singular).
+  if (!(g.chord(g.semi_span) > kPointedTip)) return out;
+  const EdgeLine line = side_edge_line(lat);
+  const std::vector<Vec3>& nodes = line.nodes;
   if (nodes.size() < 2 || vel.size() + 1 != nodes.size()) return out;
   const int tip = lat.nspan - 1;
   // Outward in the wing's surface: along the tip strip's first bound vortex.
@@ -39,8 +61,9 @@ SideEdgeForce side_edge_force(const Lattice& lat, const PlanformGeometry& g, con
   if (!(span_len > 0.0)) return out;
   const Vec3 outward = (1.0 / span_len) * span_dir;
   double g_net = 0.0;
+  int done = -1;  // g_net holds the panels up to `done`
   for (std::size_t m = 0; m + 1 < nodes.size(); ++m) {
-    g_net += gamma(static_cast<Eigen::Index>(lat.index(static_cast<int>(m), tip)));
+    for (; done < line.carry[m]; ++done) g_net += gamma(static_cast<Eigen::Index>(lat.index(done + 1, tip)));
     const Vec3 l = nodes[m + 1] - nodes[m];
     const Vec3 f = g_net * cross(vinf + vel[m], l);
     const double side = dot(f, outward);

@@ -73,6 +73,8 @@ struct Lattice {
     return static_cast<std::size_t>(k) + static_cast<std::size_t>(nchord) * static_cast<std::size_t>(i);
   }
   std::size_t size() const noexcept { return control.size(); }
+  // Sets nchord, nspan and sizes the listing's arrays (points, slopes zero).
+  void allocate(int nc, int ns);
   // Strip i's chordwise fractions, leading edge first (nchord entries).
   std::span<const double> vortex_fractions(int i) const noexcept {
     return {vortex_chord_fraction.data() + index(0, i), static_cast<std::size_t>(nchord)};

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
@@ -453,10 +454,13 @@ std::string write_table(const Result& r) {
     const bool drag = !ll && r.solver != "fortran";  // the port computes no drag
     if (drag) std::snprintf(cd, sizeof cd, "%.5f", l.CD);
     if (drag && l.L_over_D) std::snprintf(ld, sizeof ld, "%.3f", *l.L_over_D);
-    std::snprintf(buf, sizeof buf, "%8.3f %8s %-14s %9.4f %9.4f %9.4f %9.4f %9.4f %9.4f %8.4f %8.4f %9s %8s %-14s\n",
-                  p.point.alpha_deg, hb, fl.c_str(), l.CL_potential, l.CL_vortex, l.CL, l.CM_potential, l.CM_vortex,
-                  l.CM, l.Kp, l.Kv, cd, ld, wk);
-    os << buf;
+    // The flap column has no length bound (one field per flap): streamed,
+    // padded as %-14s would pad it; the numbers through a bounded buffer.
+    std::snprintf(buf, sizeof buf, "%8.3f %8s ", p.point.alpha_deg, hb);
+    os << buf << std::left << std::setw(14) << fl << std::right;
+    std::snprintf(buf, sizeof buf, " %9.4f %9.4f %9.4f %9.4f %9.4f %9.4f %8.4f %8.4f %9s %8s ", l.CL_potential,
+                  l.CL_vortex, l.CL, l.CM_potential, l.CM_vortex, l.CM, l.Kp, l.Kv, cd, ld);
+    os << buf << std::left << std::setw(14) << wk << std::right << "\n";
     if (p.lifting_line) {
       const LiftingLineRecord& q = *p.lifting_line;
       std::snprintf(buf, sizeof buf, "%8s CDi %.6f  CDi_trefftz %.6f  CD_profile %.6f  Newton %d%s\n", "", q.CDi,

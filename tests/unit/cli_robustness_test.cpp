@@ -324,16 +324,26 @@ height_over_span = [0.4, 1.0]
 // regression to 4 GB instead of the machine; `timeout` bounds a hang.
 TEST(CliRobustness, UnboundedInputsAreRefusedBeforeAllocating) {
   const fs::path d = fresh_dir("unbounded");
-  const Cli pipe = run_in(d, "ulimit -v 4000000; yes '# endless' | timeout 60 " + cli() + " run /dev/stdin");
-  EXPECT_EQ(pipe.status, 2) << pipe.err;
-  EXPECT_NE(pipe.err.find("over the limit of 1048576 bytes"), std::string::npos) << pipe.err;
+  // AddressSanitizer reserves terabytes of shadow address space at start-up,
+  // so an ASan-built CLI cannot start under `ulimit -v`: the two
+  // address-space cases run in the ordinary build only.
+#if defined(__SANITIZE_ADDRESS__)
+  constexpr bool kAddressLimitUsable = false;
+#else
+  constexpr bool kAddressLimitUsable = true;
+#endif
+  if (kAddressLimitUsable) {
+    const Cli pipe = run_in(d, "ulimit -v 4000000; yes '# endless' | timeout 60 " + cli() + " run /dev/stdin");
+    EXPECT_EQ(pipe.status, 2) << pipe.err;
+    EXPECT_NE(pipe.err.find("over the limit of 1048576 bytes"), std::string::npos) << pipe.err;
 
-  // 100 x 100 panels: 3 N^2 doubles = 2.4 GB, over 80 % of a 2 GB address space.
-  write(d / "big.toml", "[lattice]\nchordwise = 100\nspanwise = 100\n[wake]\nmodel = \"flat\"\n");
-  const Cli big = run_in(d, "ulimit -v 2000000; timeout 60 " + cli() + " run big.toml");
-  EXPECT_EQ(big.status, 2) << big.err;
-  EXPECT_NE(big.err.find("lattice.chordwise = 100"), std::string::npos) << big.err;
-  EXPECT_NE(big.err.find("the address-space limit (ulimit -v)"), std::string::npos) << big.err;
+    // 100 x 100 panels: 3 N^2 doubles = 2.4 GB, over 80 % of a 2 GB address space.
+    write(d / "big.toml", "[lattice]\nchordwise = 100\nspanwise = 100\n[wake]\nmodel = \"flat\"\n");
+    const Cli big = run_in(d, "ulimit -v 2000000; timeout 60 " + cli() + " run big.toml");
+    EXPECT_EQ(big.status, 2) << big.err;
+    EXPECT_NE(big.err.find("lattice.chordwise = 100"), std::string::npos) << big.err;
+    EXPECT_NE(big.err.find("the address-space limit (ulimit -v)"), std::string::npos) << big.err;
+  }
 
   write(d / "case.toml", kSmall);
   ASSERT_EQ(run_in(d, cli() + " run case.toml --quiet --shard 1/2 -o s1.json").status, 0);
@@ -343,7 +353,9 @@ TEST(CliRobustness, UnboundedInputsAreRefusedBeforeAllocating) {
     s["shard"]["total_points"] = 1000000000000ULL;
     write(d / f, s.dump(2) + "\n");
   }
-  const Cli m = run_in(d, "ulimit -v 4000000; timeout 60 " + cli() + " merge s1.json s2.json");
+  // Under ASan only the time bound (see above).
+  const Cli m = run_in(d, std::string(kAddressLimitUsable ? "ulimit -v 4000000; " : "") + "timeout 60 " + cli() +
+                              " merge s1.json s2.json");
   EXPECT_EQ(m.status, 2) << m.err;
   EXPECT_NE(m.err.find("999999999994 of 1000000000000 points missing (indices 6 7 8"), std::string::npos) << m.err;
   fs::remove_all(d);

@@ -158,12 +158,23 @@ Lattice build_fitted_lattice(const PlanformGeometry& g, const LatticeOptions& op
   // ---- chordwise: the flaps spanning each strip ----
   auto x_le = [&](double y) { return g.x_leading_edge(y); };
   auto x_te = [&](double y) { return 1.0 + g.trailing_edge_extra(y); };
+  auto at_break = [&](double y) {
+    for (double b : breaks)
+      if (std::fabs(b - y) < kBreakTolerance) return b;
+    return y;
+  };
   std::vector<std::vector<int>> active(static_cast<std::size_t>(ns));
   std::size_t most = 0;
   for (std::size_t i = 0; i < active.size(); ++i) {
+    // A strip is on a flap when its middle is: its edges lie on the part
+    // breaks, so the middle is never within a merge tolerance of a flap's
+    // side edge (a test on the edges with that tolerance took in the narrow
+    // cosine-clustered strip beside a side edge once it was narrower than
+    // kBreakTolerance: the 48-strip lattice of a part-span flap).
+    // The side edges are taken at the breaks they were merged into.
+    const double ym = 0.5 * (yl[i] + yr[i]);
     for (std::size_t f = 0; f < flaps.size(); ++f)
-      if (flaps[f].y1 <= yl[i] + kBreakTolerance && flaps[f].y2 >= yr[i] - kBreakTolerance)
-        active[i].push_back(static_cast<int>(f));
+      if (at_break(flaps[f].y1) < ym && at_break(flaps[f].y2) > ym) active[i].push_back(static_cast<int>(f));
     most = std::max(most, active[i].size());
   }
   // A flap's hinge as a chord fraction at its mid-span: the share of

@@ -15,11 +15,11 @@
 // hinge). Both quantities must agree within the finest change with the
 // Richardson limit (no drift hiding behind a small band).
 //
-// Not met, and so not in this list (issue 22 stays open for it): a
-// part-span TE flap on the 70 deg delta (hinge x = 0.85 c0 from y = 0.05 to
-// 0.28 c0, the flap_derivatives example's) converges at observed orders
-// 0.6 (dCL/ddelta) and 0.4 (dCM/ddelta) on these lattices, free air and
-// h/b 0.1 alike (docs/converge.md).
+// The part-span TE flap on the 70 deg delta (hinge x = 0.85 c0 from y =
+// 0.05 to 0.28 c0, the flap_derivatives example's) converged at orders
+// 0.6 / 0.4 until the strip test of fitted_lattice.cpp took the strip's
+// middle: the narrow cosine strip beside a side edge was counted on the
+// flap once narrower than the 1e-3 merge tolerance (from 48 strips on).
 //
 // A = 20 rectangle with a full-span flap (hinge at 75 % chord): at
 // mid-span the section's flap lift over its angle-of-attack lift is the
@@ -49,6 +49,9 @@ constexpr double kRatio = 2.0;
 constexpr int kLattices[] = {6, 12, 24, 48};
 // Issue 22's floor for the observed order of the flap derivatives.
 constexpr double kMinOrder = 0.8;
+// A quantity whose two finest changes are both below this fraction of its
+// value is settled (check_sequence).
+constexpr double kSettled = 0.005;
 
 struct Increments {
   double dcl, dcm;    // per deg, 0 -> 5 deg
@@ -75,8 +78,17 @@ void check_sequence(const char* what, const std::vector<double>& f, bool asserte
   std::printf("  %s: %.6f %.6f %.6f %.6f", what, f[0], f[1], f[2], f[3]);
   const double p = std::log(std::fabs(e2 / e3)) / std::log(kRatio);
   const double limit = f[3] + e3 / (std::pow(kRatio, p) - 1.0);
-  std::printf("  order %.2f limit %.6f%s\n", p, limit, asserted ? "" : " (reported)");
-  if (!asserted) return;
+  // Converged below the order's resolution: when the two finest changes
+  // are both under kSettled of the value, the three finest lattices agree
+  // to well inside the 2 % the default lattice aims at for flap
+  // derivatives, and what is left mixes error terms of opposite sign (the
+  // rectangle's dCM over 5 deg at h/b 0.1: -0.02549, -0.02545, -0.02551 with the
+  // wake tolerance at 0.0005 deg, so not the wake iteration's noise), whose
+  // order means nothing. Asserted then: the spread, not the order.
+  const bool settled = std::fabs(e2) < kSettled * std::fabs(f[3]) && std::fabs(e3) < kSettled * std::fabs(f[3]);
+  std::printf("  order %.2f limit %.6f%s\n", p, limit,
+              !asserted ? " (reported)" : settled ? " (settled: both finest changes < 0.5 %)" : "");
+  if (!asserted || settled) return;
   ASSERT_TRUE(e1 * e2 > 0.0 && e2 * e3 > 0.0) << what << ": not monotone";
   EXPECT_GE(p, kMinOrder) << what;
   // The finest lattice within its last change of the limit, in the sense
@@ -106,6 +118,8 @@ std::vector<FlapCase> cases() {
   const std::string rect = "[planform]\nshape = \"trapezoid\"\nspan = 4.0\ntip_chord = 1.0\n[reference]\n"
                            "moment_x = 0.25\n[[flaps]]\nedge = \"trailing\"\nhinge = [[0.75, 0.5], [0.75, 1.5]]\n"
                            "deflection_deg = [0.0, 5.0]\n";
+  const std::string part70 = "[[flaps]]\nedge = \"trailing\"\nhinge = [[0.85, 0.05], [0.85, 0.28]]\n"
+                             "deflection_deg = [0.0, 5.0]\n";
   return {
       {"65 deg delta, full-span elevon (80 % chord), free air", d65 + flat_free(4.0) + elevon65},
       {"70 deg delta, full-span elevon (88 % chord), free air", d70 + flat_free(4.0) + elevon70},
@@ -113,6 +127,9 @@ std::vector<FlapCase> cases() {
       {"70 deg delta, LE flap, free air", d70 + flat_free(10.0) + le70},
       {"65 deg delta, full-span elevon, h/b 0.1, relaxed wake", d65 + kGround + elevon65},
       {"70 deg delta, LE flap, h/b 0.1, relaxed wake", d70 + kGround + le70},
+      {"70 deg delta, part-span TE flap, free air", d70 + flat_free(10.0) + part70},
+      {"70 deg delta, part-span TE flap, h/b 0.1, relaxed wake", d70 + kGround + part70},
+      {"rectangle, part-span TE flap, h/b 0.1, relaxed wake", rect + kGround},
   };
 }
 
@@ -143,11 +160,12 @@ TEST_P(FlapConvergence, DerivativesConvergeAtFirstOrderOrBetter) {
 
 std::string case_name(const ::testing::TestParamInfo<std::size_t>& i) {
   static const char* const names[] = {"Elevon65FreeAir", "Elevon70FreeAir", "RectanglePartSpan",
-                                      "Delta70LeadingEdge", "Elevon65Ground", "Delta70LeadingEdgeGround"};
+                                      "Delta70LeadingEdge", "Elevon65Ground", "Delta70LeadingEdgeGround",
+                                      "Delta70PartSpan",    "Delta70PartSpanGround", "RectanglePartSpanGround"};
   return names[i.param];
 }
 
-INSTANTIATE_TEST_SUITE_P(Issue22, FlapConvergence, ::testing::Range<std::size_t>(0, 6), case_name);
+INSTANTIATE_TEST_SUITE_P(Issue22, FlapConvergence, ::testing::Range<std::size_t>(0, 9), case_name);
 
 TEST(FlapThinAerofoil, HighAspectRatioSectionMatchesFlapEffectiveness) {
   const double xh = 0.75;

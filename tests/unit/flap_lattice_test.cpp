@@ -64,7 +64,7 @@ Lattice fitted(const Case& c, int nc, int ns, Spacing sp, const PlanformGeometry
 TEST(FittedLattice, EveryHingeIsALatticeLineAndEverySideEdgeAStripEdge) {
   for (const Wing& w : kWings)
     for (Spacing sp : {Spacing::uniform, Spacing::cosine})
-      for (auto [nc, ns] : {std::pair{6, 5}, std::pair{13, 17}}) {
+      for (auto [nc, ns] : {std::pair{6, 5}, std::pair{13, 17}, std::pair{8, 48}}) {
         SCOPED_TRACE(std::string(w.name) + (sp == Spacing::cosine ? ", cosine " : ", uniform ") +
                      std::to_string(nc) + " x " + std::to_string(ns));
         const Case c = io::parse_case(w.toml);
@@ -86,7 +86,13 @@ TEST(FittedLattice, EveryHingeIsALatticeLineAndEverySideEdgeAStripEdge) {
           for (int i = 0; i < lat.nspan; ++i) {
             const std::size_t ii = static_cast<std::size_t>(i);
             const double yl = lat.te_left[ii].y, yr = lat.te_right[ii].y;
-            const bool spanned = fl.y1 <= yl + kBreakTolerance && fl.y2 >= yr - kBreakTolerance;
+            // On the flap: the strip lies within the flap's span. Its middle
+            // decides, not its edges within the merge tolerance: a
+            // cosine-clustered strip beside a side edge becomes narrower
+            // than kBreakTolerance on fine lattices (the 70 deg delta's
+            // 48-strip lattice), and such a strip is not on the flap.
+            const double ym = 0.5 * (yl + yr);
+            const bool spanned = fl.y1 < ym && fl.y2 > ym;
             int on = 0;
             for (int k = 0; k < lat.nchord; ++k) {
               const std::size_t id = lat.index(k, i);

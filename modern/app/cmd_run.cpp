@@ -442,9 +442,10 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
               if (vtk_views)
                 hooks.on_solve = [&vtk_views](std::size_t i, int it, const vlmfig::Lattice& l, const vlmfig::Wake& w,
                                               const Eigen::VectorXd& g) { vtk_views->on_solve(i, it, l, w, g); };
-              const long panels = static_cast<long>(c.lattice.chordwise) * c.lattice.spanwise;
+              const vlmfig::LatticeOptions ran = vlmfig::effective_lattice(c);
+              const long panels = static_cast<long>(ran.chordwise) * ran.spanwise;
               if (!o->quiet && panels >= 2500)
-                std::cerr << "vlmfig: a " << c.lattice.chordwise << " x " << c.lattice.spanwise << " lattice ("
+                std::cerr << "vlmfig: a " << ran.chordwise << " x " << ran.spanwise << " lattice ("
                           << panels << " panels): each wake pass assembles and factorises a dense system of that "
                              "size; the time of the first long pass gives an estimate"
                           << (progress_enabled ? "" : " (--progress shows every pass)") << "\n";

@@ -117,7 +117,7 @@ void build_geometry(const Case& c, const OperatingPoint& op, PointSolution& s) {
   const Model& m = c.model;
   s.planform = planform_of(c);
   const PlanformGeometry& g = s.planform;
-  LatticeOptions lattice_options = c.lattice;
+  LatticeOptions lattice_options = effective_lattice(c);
   lattice_options.glauert_midpoint_control = m.cosine_control_points_glauert;
   const std::vector<FlapInput> flaps = flap_inputs(c, op.flap_deflections_deg);
   s.lattice = make_lattice(g, lattice_options, c.surface, flaps, m);
@@ -589,6 +589,10 @@ Result analyze(const Case& c, const AnalysisHooks& hooks) {
   r.reference_area = r.geometry.area;
   r.reference_chord = c.reference.chord.value_or(c.planform.root_chord);
   r.moment_x = c.reference.moment_x;
+  {
+    const LatticeOptions l = effective_lattice(c);
+    r.lattice = LatticeUsed{l.chordwise, l.spanwise, l.spacing, lattice_counts_defaulted(c)};
+  }
   FactorizationCache cache;
   const std::vector<OperatingPoint> ops = operating_points(c);
   for (std::size_t index = 0; index < ops.size(); ++index) {

@@ -371,35 +371,36 @@ std::vector<ValidationIssue> validate(const Case& c) {
     bad("planform.dihedral_deg", num(p.dihedral_deg), "must be within (-90, 90) degrees (exclusive)");
   const bool planform_keys_ok = out.empty();
 
-  if (c.lattice.chordwise < 1) bad("lattice.chordwise", num(static_cast<long long>(c.lattice.chordwise)), "must be >= 1");
-  if (c.lattice.spanwise < 1) bad("lattice.spanwise", num(static_cast<long long>(c.lattice.spanwise)), "must be >= 1");
-  if (c.lattice.chordwise >= 1 && c.lattice.spanwise >= 1) {
+  const LatticeOptions lat = effective_lattice(c);  // the counts it will run with
+  if (lat.chordwise < 1) bad("lattice.chordwise", num(static_cast<long long>(lat.chordwise)), "must be >= 1");
+  if (lat.spanwise < 1) bad("lattice.spanwise", num(static_cast<long long>(lat.spanwise)), "must be >= 1");
+  if (lat.chordwise >= 1 && lat.spanwise >= 1) {
     // Refuse before allocating: the dense influence matrix, its LU factors and
     // the kept wing-on-wing block are three N x N doubles.
-    const double n = static_cast<double>(c.lattice.chordwise) * static_cast<double>(c.lattice.spanwise);
+    const double n = static_cast<double>(lat.chordwise) * static_cast<double>(lat.spanwise);
     const double need = 3.0 * 8.0 * n * n;
     if (const std::string limit = over_memory(need); !limit.empty()) {
       std::ostringstream m;
       m.precision(3);
-      m << "with spanwise = " << c.lattice.spanwise << ", N = " << n << " panels need about "
+      m << "with spanwise = " << lat.spanwise << ", N = " << n << " panels need about "
         << need / 1073741824.0 << " GiB for the influence matrices (3 N^2 doubles); " << limit
         << ": use a coarser lattice";
-      bad("lattice.chordwise", num(static_cast<long long>(c.lattice.chordwise)), m.str());
+      bad("lattice.chordwise", num(static_cast<long long>(lat.chordwise)), m.str());
     }
   }
 
   if (c.wake.nodes < 1) bad("wake.nodes", num(static_cast<long long>(c.wake.nodes)), "must be >= 1");
-  if (c.wake.nodes >= 1 && c.lattice.spanwise >= 1) {
+  if (c.wake.nodes >= 1 && lat.spanwise >= 1) {
     // Refuse before allocating: 2 sides x (spanwise + 1) trailing lines x
     // (nodes + 1) nodes, each held as about 8 three-vectors (position,
     // induced velocity, the relaxation's previous and next positions, the
     // segment kernels' copies): 192 bytes a node.
-    const double nodes = 2.0 * (c.lattice.spanwise + 1.0) * (c.wake.nodes + 1.0);
+    const double nodes = 2.0 * (lat.spanwise + 1.0) * (c.wake.nodes + 1.0);
     const double need = 192.0 * nodes;
     if (const std::string limit = over_memory(need); !limit.empty()) {
       std::ostringstream m;
       m.precision(3);
-      m << "with spanwise = " << c.lattice.spanwise << ", " << nodes << " wake nodes need about "
+      m << "with spanwise = " << lat.spanwise << ", " << nodes << " wake nodes need about "
         << need / 1073741824.0 << " GiB; " << limit << ": use fewer nodes (the default is 10)";
       bad("wake.nodes", num(static_cast<long long>(c.wake.nodes)), m.str());
     }
@@ -493,7 +494,7 @@ std::vector<ValidationIssue> validate(const Case& c) {
         longest = c.flaps[f].deflection_deg.size();
       }
     }
-    const double need = points * (1024.0 + 192.0 * std::max(1, c.lattice.spanwise));
+    const double need = points * (1024.0 + 192.0 * std::max(1, effective_lattice(c).spanwise));
     if (const std::string limit = over_memory(need); !limit.empty()) {
       std::ostringstream m;
       m.precision(3);
@@ -531,6 +532,19 @@ double wake_node_spacing(const Case& c) noexcept {
   if (c.wake.node_spacing) return *c.wake.node_spacing;
   return (c.model.variant == Variant::legacy ? kLegacyWakeNodeSpacing : kReferenceWakeNodeSpacing) *
          c.planform.root_chord;
+}
+
+LatticeOptions effective_lattice(const Case& c) noexcept {
+  LatticeOptions l = c.lattice;
+  const bool ref = c.model.variant == Variant::reference;
+  if (l.chordwise == kLatticeVariantDefault) l.chordwise = ref ? kReferenceLatticeChordwise : 5;
+  if (l.spanwise == kLatticeVariantDefault) l.spanwise = ref ? kReferenceLatticeSpanwise : 4;
+  if (l.spacing == Spacing::variant_default) l.spacing = ref ? Spacing::cosine : Spacing::uniform;
+  return l;
+}
+
+bool lattice_counts_defaulted(const Case& c) noexcept {
+  return c.lattice.chordwise == kLatticeVariantDefault || c.lattice.spanwise == kLatticeVariantDefault;
 }
 
 std::vector<OperatingPoint> operating_points(const Case& c) {

@@ -199,7 +199,7 @@ ConvergenceStudy converge(const Case& base, std::vector<LatticeSize> lattices) {
   ConvergenceStudy st;
   st.title = base.title;
   st.variant = base.model.variant;
-  st.spacing = base.lattice.spacing;
+  st.spacing = effective_lattice(base).spacing;
   st.wake = base.wake.model;
   st.lattices = lattices;
   for (const auto& l : lattices) st.h.push_back(1.0 / std::sqrt(static_cast<double>(l.panels())));
@@ -208,6 +208,7 @@ ConvergenceStudy converge(const Case& base, std::vector<LatticeSize> lattices) {
     Case c = base;
     c.lattice.chordwise = l.chordwise;
     c.lattice.spanwise = l.spanwise;
+    c.lattice.spacing = st.spacing;
     c.derivatives.alpha = true;
     c.derivatives.flaps = !c.flaps.empty();
     const auto issues = validate(c);

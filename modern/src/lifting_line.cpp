@@ -133,7 +133,7 @@ LiftingLineSolution solve_lifting_line(const Case& c, const OperatingPoint& op) 
   }
   const PlanformGeometry& g = out.planform;
   const double cr = c.planform.root_chord;
-  const int nh = c.lattice.spanwise;
+  const int nh = lifting_line_sections(c);
   const int n = 2 * nh;
   const double s = g.semi_span;
   const double alpha = op.alpha_deg * kDeg;
@@ -618,8 +618,8 @@ double quarter_chord_sweep_deg(const PlanformGeometry& g) {
 std::vector<std::string> lifting_line_warnings(const Case& c) {
   std::vector<std::string> w;
   if (c.method != Method::lifting_line) return w;
-  if (c.lattice.spanwise < kLiftingLineMinSections)
-    w.push_back("lattice.spanwise = " + std::to_string(c.lattice.spanwise) + ": the lifting line is coarse below " +
+  if (lifting_line_sections(c) < kLiftingLineMinSections)
+    w.push_back("lattice.spanwise = " + std::to_string(lifting_line_sections(c)) + ": the lifting line is coarse below " +
                 std::to_string(kLiftingLineMinSections) +
                 " sections per half span (CL error above about 0.1 %, docs/lifting-line.md)");
   PlanformGeometry g;
@@ -661,8 +661,8 @@ std::vector<ValidationIssue> lifting_line_issues(const Case& c) {
   const double blend = c.lifting_line.blending_distance;
   if (!std::isfinite(blend) || !(blend > 0.0))
     bad("lifting_line.blending_distance", format_number(blend), "must be finite and > 0");
-  if (c.lattice.spanwise > 2000)
-    bad("lattice.spanwise", std::to_string(c.lattice.spanwise),
+  if (lifting_line_sections(c) > 2000)
+    bad("lattice.spanwise", std::to_string(lifting_line_sections(c)),
         "must be <= 2000 sections per half span for the lifting line (a dense 4000 x 4000 Newton system)");
   for (std::size_t f = 0; f < c.flaps.size(); ++f)
     if (c.flaps[f].edge == FlapEdge::leading)

@@ -201,3 +201,71 @@ TEST(FlapThinAerofoil, HighAspectRatioSectionMatchesFlapEffectiveness) {
   // full-span flap: 1 %.
   EXPECT_NEAR(ratio_ll, ratio_total, 0.01 * ratio_total);
 }
+
+// Issue 22 item 4: the reference's default lattice (no [lattice] in the
+// case; case.hpp effective_lattice) is within its stated error of the
+// Richardson limit of four similar lattices (6, 12, 24, 48 squared, cosine;
+// limit and order from the three finest) on docs/converge.md's three wings:
+// CL within 0.5 % and the potential flap increments within 2 % (the
+// targets issue 22 sets; docs/converge.md lists what the default misses:
+// the vortex moment's part of CM and of dCM/ddelta).
+TEST(DefaultLattice, IsWithinItsStatedErrorOnTheMeasuredWings) {
+  struct Wing {
+    const char* name;
+    std::string toml;  // deflection_deg = [0, d] when it has a flap
+    bool flap;
+  };
+  const Wing wings[] = {
+      {"65 deg delta, full-span elevon",
+       "[planform]\nleading_edge_sweep_deg = 65.0\n[wake]\nmodel = \"flat\"\n[flight]\nalpha_deg = 4.0\n"
+       "[reference]\nmoment_x = 0.6\n[[flaps]]\nedge = \"trailing\"\nhinge = [[0.8, 0.0], [1.0, 0.46631]]\n"
+       "deflection_deg = [0.0, 10.0]\n",
+       true},
+      {"70 deg delta, part-span TE flap, h/b 0.3",
+       "[planform]\nleading_edge_sweep_deg = 70.0\n[wake]\nmodel = \"flat\"\n[flight]\nalpha_deg = 10.0\n"
+       "height_over_span = 0.3\n[reference]\nmoment_x = 0.6667\n[[flaps]]\nedge = \"trailing\"\n"
+       "hinge = [[0.85, 0.05], [0.85, 0.28]]\ndeflection_deg = [0.0, 5.0]\n",
+       true},
+      {"70 deg delta, h/b 0.2, relaxed wake",
+       "[planform]\nleading_edge_sweep_deg = 70.0\n[flight]\nalpha_deg = 15.0\nheight_over_span = 0.2\n", false},
+  };
+  // Issue 22's targets for the default lattice.
+  constexpr double kCLTarget = 0.005, kFlapTarget = 0.02;
+  for (const Wing& w : wings) {
+    SCOPED_TRACE(w.name);
+    std::vector<std::vector<double>> runs;  // per lattice: CL, dCL_potential, dCM_potential
+    for (int n : {6, 12, 24, 48}) {
+      const std::string lat = n == 24 ? std::string()
+                                      : "[lattice]\nchordwise = " + std::to_string(n) +
+                                            "\nspanwise = " + std::to_string(n) + "\nspacing = \"cosine\"\n";
+      const Case c = io::parse_case(w.toml + lat);
+      ASSERT_EQ(c.model.variant, Variant::reference);
+      const Result r = analyze(c);
+      ASSERT_TRUE(r.lattice.has_value());
+      if (n == 24) {  // the default is the measured lattice
+        ASSERT_TRUE(r.lattice->variant_default);
+        ASSERT_EQ(r.lattice->chordwise, 24);
+        ASSERT_EQ(r.lattice->spacing, Spacing::cosine);
+      }
+      const Loads& a = r.points.at(0).loads;
+      std::vector<double> v{a.CL};
+      if (w.flap) {
+        const Loads& b = r.points.at(1).loads;
+        v.push_back(b.CL_potential - a.CL_potential);
+        v.push_back(b.CM_potential - a.CM_potential);
+      }
+      runs.push_back(v);
+    }
+    for (std::size_t q = 0; q < runs[0].size(); ++q) {
+      const double f1 = runs[1][q], f2 = runs[2][q], f3 = runs[3][q];
+      const double e2 = f2 - f1, e3 = f3 - f2;
+      ASSERT_GT(e2 * e3, 0.0) << "quantity " << q << ": not monotone on the three finest";
+      const double p = std::log(e2 / e3) / std::log(kRatio);
+      const double limit = f3 + e3 / (std::pow(kRatio, p) - 1.0);
+      const double err = std::fabs(f2 - limit) / std::fabs(limit);  // the default (24 x 24)'s
+      std::printf("%s, quantity %zu: default %.6f limit %.6f (order %.2f) error %.2f %%\n", w.name, q, f2, limit, p,
+                  100.0 * err);
+      EXPECT_LT(err, q == 0 ? kCLTarget : kFlapTarget) << "quantity " << q;
+    }
+  }
+}

@@ -290,7 +290,7 @@ TEST(LiftingLine, BadInputIsRefusedWithKeyValueAndRule) {
   // Default resolution when [lattice] spanwise is not given; the default
   // formulation, and the key read in either order with method.
   const Case c = io::parse_case(w + "[model]\nmethod = \"lifting_line\"\n");
-  EXPECT_EQ(c.lattice.spanwise, kLiftingLineDefaultSections);
+  EXPECT_EQ(lifting_line_sections(c), kLiftingLineDefaultSections);
   EXPECT_EQ(c.lifting_line.formulation, LiftingLineFormulation::goates_hunsaker);
   EXPECT_EQ(io::parse_case(w + "[model]\nlifting_line = \"phillips_snyder\"\nmethod = \"lifting_line\"\n")
                 .lifting_line.formulation,

@@ -172,7 +172,7 @@ std::map<double, double> avl_t_ratios() {
 // false gives eq. 2.25 (sum Gamma dy with the free stream).
 double vlmfig_ratio(double h_over_b, bool near_field) {
   auto clp = [near_field](const std::string& flight) {
-    const std::string toml = "[planform]\nleading_edge_sweep_deg = 70.0\n[lattice]\nchordwise = 10\nspanwise = 10\n"
+    const std::string toml = "[planform]\nleading_edge_sweep_deg = 70.0\n[lattice]\nchordwise = 10\nspanwise = 10\nspacing = \"uniform\"\n"
                              "[wake]\nmodel = \"flat\"\n[model]\npotential_force_near_field = " +
                              std::string(near_field ? "true" : "false") + "\n[flight]\n" + flight + "\n";
     const Case c = io::parse_case(toml);

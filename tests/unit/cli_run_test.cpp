@@ -45,13 +45,12 @@ Cli run(const std::string& args, const fs::path& dir) {
 
 // 3 heights x 3 alphas, flat wake: fast, and 9 points split unevenly by 2
 // and 4 shards.
+// The reference's default lattice (24 x 24 cosine): a coarser one warns on
+// stderr, which these tests read for other messages.
 const char* kSmall = R"(
 title = "small sweep"
 [planform]
 leading_edge_sweep_deg = 70.0
-[lattice]
-chordwise = 4
-spanwise = 4
 [wake]
 model = "flat"
 [flight]
@@ -365,6 +364,7 @@ leading_edge_sweep_deg = 70.0
 [lattice]
 chordwise = 5
 spanwise = 4
+spacing = "uniform"
 [wake]
 model = "relaxed"
 max_iterations = 6

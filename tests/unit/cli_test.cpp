@@ -90,6 +90,52 @@ TEST(Cli, VariantOptionOverridesTheCaseFile) {
   EXPECT_EQ(nlohmann::json::parse(l.out).at("variant"), "legacy");
 }
 
+// Issue 22 item 4: a case that leaves [lattice] out runs on the variant's
+// default (reference 24 x 24 cosine, measured in docs/converge.md; legacy
+// the 1990 5 x 4 uniform), --variant moves it with the variant, the result
+// says which lattice it ran on, and a coarser reference lattice warns.
+TEST(Cli, LatticeDefaultFollowsTheVariantAndIsReported) {
+  const std::string wing = "[planform]\nleading_edge_sweep_deg = 70.0\n[wake]\nmodel = \"flat\"\n[flight]\nalpha_deg = 10.0\n";
+  const auto bare = temp_file("default_lattice.toml", wing);
+  const CliRun ref = run_cli("run " + bare.string() + " --variant reference --format json");
+  ASSERT_EQ(ref.status, 0) << ref.err;
+  const auto jr = nlohmann::json::parse(ref.out);
+  EXPECT_EQ(jr.at("lattice").at("chordwise"), 24);
+  EXPECT_EQ(jr.at("lattice").at("spanwise"), 24);
+  EXPECT_EQ(jr.at("lattice").at("spacing"), "cosine");
+  EXPECT_EQ(jr.at("lattice").at("variant_default"), true);
+  EXPECT_EQ(ref.err.find("coarser"), std::string::npos) << ref.err;
+  // The default is that lattice: the same case with it written out gives
+  // the same CL to the last bit (same arithmetic).
+  const auto spelled = temp_file("spelled_lattice.toml", wing + "[lattice]\nchordwise = 24\nspanwise = 24\nspacing = \"cosine\"\n");
+  const CliRun sp = run_cli("run " + spelled.string() + " --variant reference --format json");
+  ASSERT_EQ(sp.status, 0) << sp.err;
+  const auto js = nlohmann::json::parse(sp.out);
+  EXPECT_EQ(js.at("points").at(0).at("CL").get<double>(), jr.at("points").at(0).at("CL").get<double>());
+  EXPECT_EQ(js.at("lattice").at("variant_default"), false);
+  // --variant legacy: the 1990 lattice, no warning.
+  const CliRun leg = run_cli("run " + bare.string() + " --variant legacy --format json");
+  ASSERT_EQ(leg.status, 0) << leg.err;
+  const auto jl = nlohmann::json::parse(leg.out);
+  EXPECT_EQ(jl.at("lattice").at("chordwise"), 5);
+  EXPECT_EQ(jl.at("lattice").at("spanwise"), 4);
+  EXPECT_EQ(jl.at("lattice").at("spacing"), "uniform");
+  EXPECT_EQ(leg.err.find("coarser"), std::string::npos) << leg.err;
+  // A reference lattice coarser than the default warns, naming the keys.
+  const auto coarse = temp_file("coarse_lattice.toml", wing + "[lattice]\nchordwise = 12\nspanwise = 12\n");
+  const CliRun co = run_cli("run " + coarse.string() + " --variant reference --format json");
+  ASSERT_EQ(co.status, 0) << co.err;
+  EXPECT_NE(co.err.find("lattice.chordwise x lattice.spanwise = 12 x 12 is coarser"), std::string::npos) << co.err;
+  EXPECT_EQ(nlohmann::json::parse(co.out).at("lattice").at("spacing"), "cosine");  // spacing left out: the default
+  // 0 is not a way to ask for the default.
+  const auto zero = temp_file("zero_lattice.toml", wing + "[lattice]\nchordwise = 0\n");
+  const CliRun z = run_cli("run " + zero.string());
+  EXPECT_EQ(z.status, 2);
+  EXPECT_NE(z.err.find("lattice.chordwise"), std::string::npos) << z.err;
+  EXPECT_NE(z.err.find(">= 1"), std::string::npos) << z.err;
+  for (const auto& f : {bare, spelled, coarse, zero}) std::filesystem::remove(f);
+}
+
 TEST(Cli, UnwritableOutputIsRefusedBeforeComputing) {
   const std::string bad = "/nonexistent-dir-vlmfig/out.json";
   const CliRun r = run_cli("run " + example("listed_1990.toml") + " -o " + bad);

@@ -24,7 +24,7 @@ std::string delta_case(double dihedral_deg, const std::string& flight, const std
   std::ostringstream s;
   s.precision(17);
   s << "[planform]\nleading_edge_sweep_deg = 70.0\ndihedral_deg = " << dihedral_deg
-    << "\n[lattice]\nchordwise = 6\nspanwise = 6\n[wake]\nmodel = \"flat\"\n[flight]\n" << flight << "\n";
+    << "\n[lattice]\nchordwise = 6\nspanwise = 6\nspacing = \"uniform\"\n[wake]\nmodel = \"flat\"\n[flight]\n" << flight << "\n";
   if (!model.empty()) s << "[model]\n" << model << "\n";
   return s.str();
 }

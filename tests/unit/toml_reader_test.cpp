@@ -20,8 +20,21 @@ std::string error_key(const std::string& toml) {
 
 TEST(TomlReader, DefaultsAreThe1990Programs) {
   const Case c = parse_case("title = \"defaults\"\n");
-  EXPECT_EQ(c.lattice.chordwise, 5);  // PANEL.FOR
-  EXPECT_EQ(c.lattice.spanwise, 4);
+  // The lattice left out: the variant's default when the case runs
+  // (reference 24 x 24 cosine, measured; legacy PANEL.FOR's 5 x 4 uniform).
+  EXPECT_EQ(c.lattice.chordwise, kLatticeVariantDefault);
+  EXPECT_EQ(c.lattice.spanwise, kLatticeVariantDefault);
+  EXPECT_TRUE(lattice_counts_defaulted(c));
+  const LatticeOptions ref = effective_lattice(c);
+  EXPECT_EQ(ref.chordwise, kReferenceLatticeChordwise);
+  EXPECT_EQ(ref.spanwise, kReferenceLatticeSpanwise);
+  EXPECT_EQ(ref.spacing, Spacing::cosine);
+  Case legacy = c;
+  legacy.model = model_preset(Variant::legacy);
+  const LatticeOptions leg = effective_lattice(legacy);
+  EXPECT_EQ(leg.chordwise, 5);  // PANEL.FOR
+  EXPECT_EQ(leg.spanwise, 4);
+  EXPECT_EQ(leg.spacing, Spacing::uniform);
   EXPECT_EQ(c.wake.nodes, 10);
   EXPECT_FALSE(c.wake.node_spacing.has_value());  // unset: the variant default
   EXPECT_EQ(wake_node_spacing(c), kReferenceWakeNodeSpacing);

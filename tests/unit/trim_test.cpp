@@ -201,7 +201,7 @@ TEST(TrimCli, TrimmedPointReRunThroughVlmfigRun) {
     // JSON numbers are written round-trip (17 digits), and so is the case file.
     const auto check = temp_file("check.toml", elevon_case(0.62, "flat", p["alpha_deg"].get<double>(),
                                                            p["deflection_deg"].get<double>(), h));
-    const CliRun run = run_cli("run " + check.string() + " --format json");
+    const CliRun run = run_cli("run " + check.string() + " --format json --quiet");  // its 6 x 6 lattice warns (coarse)
     ASSERT_EQ(run.status, 0) << run.out;
     const nlohmann::json rj = nlohmann::json::parse(run.out);
     EXPECT_LT(std::abs(rj["points"][0]["CL"].get<double>() - 0.5), kCLTol);

@@ -63,6 +63,15 @@ struct PointResult {
   std::optional<LiftingLineRecord> lifting_line;  // [model] method = "lifting_line" only
 };
 
+// The lattice a vortex-lattice result ran on (effective_lattice) and
+// whether its counts were the variant's default.
+struct LatticeUsed {
+  int chordwise = 0;
+  int spanwise = 0;
+  Spacing spacing = Spacing::uniform;
+  bool variant_default = false;
+};
+
 struct Result {
   Variant variant = Variant::legacy;
   std::string solver = "modern";
@@ -71,6 +80,7 @@ struct Result {
   double reference_area = 0.0;   // = geometry.area
   double reference_chord = 1.0;  // CBAR, case units
   double moment_x = 0.0;         // CMOM, case units
+  std::optional<LatticeUsed> lattice;  // the vortex lattice's (not the lifting line's, not the Fortran port's)
   std::vector<PointResult> points;
 };
 

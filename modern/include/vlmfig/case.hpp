@@ -15,7 +15,9 @@
 
 namespace vlmfig {
 
-enum class Spacing { uniform, cosine };
+// variant_default: a case file left it out (effective_lattice resolves it;
+// the lattice builders never see it).
+enum class Spacing { uniform, cosine, variant_default };
 enum class WakeModel { flat, relaxed };
 enum class FlapEdge { trailing, leading };
 // [planform] shape: the 1990 program's delta family (edges with cranks, the
@@ -57,6 +59,10 @@ struct Flap {
 };
 
 struct LatticeOptions {
+  // A case file that leaves a key out gets the variant's default
+  // (effective_lattice): chordwise / spanwise 0 (kLatticeVariantDefault)
+  // and Spacing::variant_default stand for it until then. A Case built in
+  // code keeps the listing's 5 x 4 uniform unless it sets them.
   int chordwise = 5;  // NCHORD
   int spanwise = 4;   // NSPAN (per half span)
   Spacing spacing = Spacing::uniform;
@@ -189,6 +195,20 @@ inline constexpr double kLegacyWakeNodeSpacing = 0.2;     // root chords (PANEL.
 inline constexpr double kReferenceWakeNodeSpacing = 0.1;  // root chords
 // c.wake.node_spacing, or the variant's default (times the root chord).
 double wake_node_spacing(const Case& c) noexcept;
+
+// The lattice a case runs on: what it gives, the rest from its variant.
+// Legacy: the listing's 5 x 4 uniform (DATA.FOR). Reference: 24 x 24
+// cosine, chosen by measurement (docs/converge.md, "The reference's
+// default lattice"): on the examples' wings CL within 0.5 % and the
+// potential flap derivatives within 2 % of their Richardson limits, about
+// 0.1-0.3 s a point; the vortex moment converges more slowly (CM within
+// 0.002 needs moment references near the centroid; issue 23).
+inline constexpr int kLatticeVariantDefault = 0;
+inline constexpr int kReferenceLatticeChordwise = 24;
+inline constexpr int kReferenceLatticeSpanwise = 24;
+LatticeOptions effective_lattice(const Case& c) noexcept;
+// Whether each count was the variant's default (not given by the case).
+bool lattice_counts_defaulted(const Case& c) noexcept;
 
 // All problems of a case, each naming its key, its value and the rule.
 // Empty = valid. Besides the per-key rules it checks the planform as a whole

@@ -57,6 +57,12 @@ inline constexpr int kNewtonMaxIterations = 50;
 inline constexpr int kLiftingLineMinSections = 20;
 // [lattice] spanwise when a lifting-line case does not give it.
 inline constexpr int kLiftingLineDefaultSections = 40;
+// The sections per half span a case runs with: lattice.spanwise, or
+// kLiftingLineDefaultSections when the case leaves it to the default
+// (also when the method is chosen on the command line).
+inline int lifting_line_sections(const Case& c) noexcept {
+  return c.lattice.spanwise == kLatticeVariantDefault ? kLiftingLineDefaultSections : c.lattice.spanwise;
+}
 // The range the Goates-Hunsaker formulation is verified in
 // (tests/lifting_line: converged and within the stated band of the lattice):
 // aspect ratio >= 4 (below it Prandtl's hypothesis of a section lift set by

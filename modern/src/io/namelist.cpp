@@ -54,15 +54,15 @@ std::vector<ValidationIssue> fortran_port_issues(const Case& c) {
     bad("surface", "",
         "the Fortran port takes camber and twist only through ZWINGIN/SLOPE, which the listing switches off; "
         "cambered or twisted cases run in the modern solver only");
-  if (c.lattice.spacing != Spacing::uniform)
+  if (effective_lattice(c).spacing != Spacing::uniform)
     bad("lattice.spacing", "\"cosine\"", "the Fortran port has uniform spacing only");
   auto limit = [&](const std::string& key, int v, int hi, const std::string& why) {
     if (v > hi)
       bad(key, std::to_string(v),
           "must be <= " + std::to_string(hi) + " for the Fortran port (the 1990 array limit: " + why + ")");
   };
-  limit("lattice.chordwise", c.lattice.chordwise, 10, "NCHORD <= 10, XCP(10,10) in BLOK.FOR");
-  limit("lattice.spanwise", c.lattice.spanwise, 9, "NSPAN <= 9, COSUMX(20,10) holds NSPAN+1 lines");
+  limit("lattice.chordwise", effective_lattice(c).chordwise, 10, "NCHORD <= 10, XCP(10,10) in BLOK.FOR");
+  limit("lattice.spanwise", effective_lattice(c).spanwise, 9, "NSPAN <= 9, COSUMX(20,10) holds NSPAN+1 lines");
   limit("wake.nodes", c.wake.nodes, 19, "NWAKE <= 19, XWVLLF(20,10) holds NWAKE+1 nodes");
   if (c.wake.tolerance_deg != 0.01)
     bad("wake.tolerance_deg", format_number(c.wake.tolerance_deg), "the Fortran port hard-codes 0.01 deg (COD)");
@@ -84,7 +84,7 @@ std::string write_namelist(const Case& c, const OperatingPoint& op) {
   const double cr = c.planform.root_chord;
   const PlanformGeometry g = make_planform(c.planform, c.model);
   std::ostringstream o;
-  o << "&PANEL\n NCHORD=" << c.lattice.chordwise << ", NSPAN=" << c.lattice.spanwise << ", NWAKE=" << c.wake.nodes
+  o << "&PANEL\n NCHORD=" << effective_lattice(c).chordwise << ", NSPAN=" << effective_lattice(c).spanwise << ", NWAKE=" << c.wake.nodes
     << ", WAKDEL=" << f(wake_node_spacing(c) / cr) << "\n/\n";
   o << "&DATA\n";
   o << " ALPHA=" << f(op.alpha_deg) << ",\n";

@@ -395,6 +395,21 @@ std::vector<std::string> case_warnings(const Case& c) {
     w.push_back("every angle of the case is below 1 deg (" + text +
                 "): angles are in degrees; were they given in radians?");
   }
+  // A reference lattice coarser than the measured default (case.hpp
+  // effective_lattice; docs/converge.md "The reference's default lattice").
+  if (c.method == Method::vortex_lattice && c.model.variant == Variant::reference) {
+    const LatticeOptions l = effective_lattice(c);
+    if (l.chordwise < kReferenceLatticeChordwise || l.spanwise < kReferenceLatticeSpanwise) {
+      std::ostringstream os;
+      os << "lattice.chordwise x lattice.spanwise = " << l.chordwise << " x " << l.spanwise
+         << " is coarser than the reference's measured default " << kReferenceLatticeChordwise << " x "
+         << kReferenceLatticeSpanwise
+         << " (docs/converge.md): on the examples' wings 12 x 12 cosine is up to 0.7 % off the converged CL and 3 % "
+            "off the converged flap derivatives; `vlmfig converge CASE --lattices 6x6,12x12,24x24,48x48` measures "
+            "this case";
+      w.push_back(os.str());
+    }
+  }
   return w;
 }
 

@@ -215,9 +215,13 @@ void read_lattice(const toml::table& t, LatticeOptions& l) {
   check_keys(t, s, {"chordwise", "spanwise", "spacing"});
   for (auto&& [k, v] : t) {
     const std::string key = join(s, k.str());
-    if (k == "chordwise") l.chordwise = get_int(v, key);
-    else if (k == "spanwise") l.spanwise = get_int(v, key);
-    else if (k == "spacing") {
+    if (k == "chordwise" || k == "spanwise") {
+      // Refused here: 0 in the options stands for "not given" (the
+      // variant's default, case.hpp effective_lattice).
+      const int n = get_int(v, key);
+      if (n < 1) throw CaseError(ValidationIssue{key, "must be >= 1", std::to_string(n)});
+      (k == "chordwise" ? l.chordwise : l.spanwise) = n;
+    } else if (k == "spacing") {
       const std::string sp = get_string(v, key);
       if (sp == "uniform") l.spacing = Spacing::uniform;
       else if (sp == "cosine") l.spacing = Spacing::cosine;
@@ -586,6 +590,11 @@ Case parse_case(std::string_view text, std::string_view source_name) {
               "section"});
   if (const toml::node* n = root.get("title")) c.title = get_string(*n, "title");
   if (const toml::node* n = root.get("planform")) read_planform(get_table(*n, "planform"), c.planform);
+  // Keys left out take the variant's default when the case runs (the
+  // variant may still be overridden, e.g. by --variant).
+  c.lattice.chordwise = kLatticeVariantDefault;
+  c.lattice.spanwise = kLatticeVariantDefault;
+  c.lattice.spacing = Spacing::variant_default;
   if (const toml::node* n = root.get("lattice")) read_lattice(get_table(*n, "lattice"), c.lattice);
   if (const toml::node* n = root.get("wake")) read_wake(get_table(*n, "wake"), c.wake);
   if (const toml::node* n = root.get("flight")) read_flight(get_table(*n, "flight"), c.flight);
@@ -596,11 +605,6 @@ Case parse_case(std::string_view text, std::string_view source_name) {
     read_method(get_table(*n, "model"), c);
   }
   if (const toml::node* n = root.get("section")) read_section(get_table(*n, "section"), c.section, source_name);
-  // The lifting line's own default resolution when [lattice] spanwise is not given.
-  if (c.method == Method::lifting_line) {
-    const toml::node* l = root.get("lattice");
-    if (!l || !l->as_table() || !l->as_table()->get("spanwise")) c.lattice.spanwise = kLiftingLineDefaultSections;
-  }
   if (const toml::node* n = root.get("surface")) read_surface(get_table(*n, "surface"), c.surface);
   if (const toml::node* n = root.get("flaps")) {
     const toml::array* a = n->as_array();

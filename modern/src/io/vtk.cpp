@@ -109,7 +109,7 @@ std::vector<Vec3> edge_corners(const Lattice& lat, int i, bool right_edge) {
 
 std::vector<int> flap_panel_ids(const Case& c) {
   const PlanformGeometry g = make_planform(c.planform, c.model);
-  LatticeOptions opt = c.lattice;
+  LatticeOptions opt = effective_lattice(c);
   opt.glauert_midpoint_control = c.model.cosine_control_points_glauert;
   if (c.model.flaps_in_lattice) {
     // The fitted lattice knows its flaps (Lattice::panel_flap).

@@ -134,6 +134,11 @@ nlohmann::json to_json(const Result& r, const ResultMeta& meta) {
     j["shard"] = {{"index", meta.shard->index},
                   {"count", meta.shard->count},
                   {"total_points", meta.shard->total_points}};
+  if (r.lattice)
+    j["lattice"] = {{"chordwise", r.lattice->chordwise},
+                    {"spanwise", r.lattice->spanwise},
+                    {"spacing", r.lattice->spacing == Spacing::cosine ? "cosine" : "uniform"},
+                    {"variant_default", r.lattice->variant_default}};
   j["geometry"] = {{"span", r.geometry.span},
                    {"area", r.geometry.area},
                    {"aspect_ratio", r.geometry.aspect_ratio},
@@ -333,6 +338,17 @@ Result result_from_json(const nlohmann::json& j) {
     if (m == "lifting_line") r.method = Method::lifting_line;
     else if (m != "vortex_lattice") throw std::runtime_error("result.method: expected \"vortex_lattice\" or \"lifting_line\"");
   }
+  if (j.contains("lattice")) {
+    const auto& l = j.at("lattice");
+    if (!l.is_object() || !l.contains("chordwise") || !l.at("chordwise").is_number_integer() ||
+        !l.contains("spanwise") || !l.at("spanwise").is_number_integer() || !l.contains("spacing") ||
+        !l.at("spacing").is_string() || !l.contains("variant_default") || !l.at("variant_default").is_boolean())
+      throw std::runtime_error("result.lattice: expected {chordwise, spanwise, spacing, variant_default}");
+    const std::string sp = l.at("spacing").get<std::string>();
+    if (sp != "cosine" && sp != "uniform") throw std::runtime_error("result.lattice.spacing: expected \"cosine\" or \"uniform\"");
+    r.lattice = LatticeUsed{l.at("chordwise").get<int>(), l.at("spanwise").get<int>(),
+                            sp == "cosine" ? Spacing::cosine : Spacing::uniform, l.at("variant_default").get<bool>()};
+  }
   const auto& g = at(j, "geometry", w);
   r.geometry = {dbl(g, "span", "geometry"), dbl(g, "area", "geometry"), dbl(g, "aspect_ratio", "geometry"),
                 dbl(g, "mean_chord", "geometry")};
@@ -430,6 +446,10 @@ std::string write_table(const Result& r) {
                 r.geometry.span, r.geometry.area, r.geometry.aspect_ratio, r.geometry.mean_chord, r.reference_chord,
                 r.moment_x);
   os << buf;
+  if (r.lattice)
+    os << "lattice " << r.lattice->chordwise << " x " << r.lattice->spanwise << " "
+       << (r.lattice->spacing == Spacing::cosine ? "cosine" : "uniform")
+       << (r.lattice->variant_default ? " (the variant's default)" : "") << "\n";
   const bool ll = r.method == Method::lifting_line;  // its drag is on a line of its own
   std::snprintf(buf, sizeof buf, "%8s %8s %-14s %9s %9s %9s %9s %9s %9s %8s %8s %9s %8s %-14s\n", "alpha", "h/b",
                 "flaps", "CL_p", "CL_v", "CL", "CM_p", "CM_v", "CM", "Kp", "Kv", ll ? "-" : "CD", ll ? "-" : "L/D",

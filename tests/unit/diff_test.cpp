@@ -95,14 +95,63 @@ TEST(Diff, SummarySaysDifferentOrEqualPlainly) {
   EXPECT_NE(same.find("(all identical)"), std::string::npos) << same;
 }
 
-TEST(Diff, ManyDifferencesAreCountedPerField) {
+TEST(Diff, SummaryFirstPerFieldWithLargestDifferenceAndWhere) {
   json a = doc(0.5, 1.0, 0.001), b = doc(0.6, 1.1, 0.002);
   b["points"][0]["Kp"] = 2.0;  // 11 differences: 2 CL, 1 Kp, 6 circulations, 2 residuals
-  const vlmfig::io::DiffOptions o;
+  vlmfig::io::DiffOptions o;
   const std::string text = vlmfig::io::format_diff(vlmfig::io::diff_results(a, b, o), "a", "b", o);
-  EXPECT_NE(text.find("differences by field:\n"), std::string::npos) << text;
-  EXPECT_NE(text.find("  points[*].strips[*].circulation: 6\n"), std::string::npos) << text;
-  EXPECT_NE(text.find("  points[*].CL: 2\n"), std::string::npos) << text;
+  // One line per field, the largest relative difference first: residual
+  // 0.001 -> 0.002 (0.5), CL 0.5 -> 0.6 at point 0 (0.1/0.6), Kp 1.8 -> 2.0
+  // (0.2/2.0), circulation x1.1 (0.1/1.1): the values are the fixture's.
+  const auto at = [&](const std::string& s) { return text.find(s); };
+  const std::string res = "  points[*].wake.residual_deg: 2 differ, largest rel 5.000e-01 (abs 1.000e-03) at points[0].wake.residual_deg";
+  const std::string cl = "  points[*].CL: 2 differ, largest rel 1.667e-01 (abs 1.000e-01) at points[0].CL: 0.5 -> 0.6\n";
+  const std::string kp = "  points[*].Kp: 1 differ, largest rel 1.000e-01";
+  const std::string circ = "  points[*].strips[*].circulation: 6 differ, largest rel 9.091e-02";
+  ASSERT_NE(at(res), std::string::npos) << text;
+  ASSERT_NE(at(cl), std::string::npos) << text;
+  ASSERT_NE(at(kp), std::string::npos) << text;
+  ASSERT_NE(at(circ), std::string::npos) << text;
+  EXPECT_LT(at(res), at(cl)) << text;
+  EXPECT_LT(at(cl), at(kp)) << text;
+  EXPECT_LT(at(kp), at(circ)) << text;
+  // Strip by strip only on request.
+  EXPECT_EQ(at("\npoints[1].strips[2].circulation:"), std::string::npos) << text;
+  EXPECT_EQ(at("  points[1].strips[2].circulation: 3.0 -> "), std::string::npos) << text;
+  EXPECT_NE(at("(every differing field: --detail)"), std::string::npos) << text;
+  o.detail = true;
+  const std::string full = vlmfig::io::format_diff(vlmfig::io::diff_results(a, b, o), "a", "b", o);
+  EXPECT_NE(full.find("  points[1].strips[2].circulation: 3.0 -> 3.3000000000000003"), std::string::npos) << full;
+}
+
+TEST(Diff, FoldersPairFilesByNameAndSummariseOverAllFiles) {
+  const json a = doc(0.5, 1.0, 0.001);
+  json b = a, c = a;
+  b["points"][1]["CL"] = 1.5 * 1.01;  // 1 % in file b
+  c["points"][0]["CL"] = 0.5 * 1.02;  // 2 % in file c: the largest, so named
+  const std::vector<std::pair<std::string, json>> old_side = {{"b.json", a}, {"c.json", a}, {"gone.json", a}};
+  const std::vector<std::pair<std::string, json>> new_side = {{"b.json", b}, {"c.json", c}, {"new.json", a}};
+  vlmfig::io::DirDiff d;
+  const vlmfig::io::DiffOptions o;
+  for (std::size_t i = 0; i < 2; ++i)
+    d.files.emplace_back(old_side[i].first, vlmfig::io::diff_results(old_side[i].second, new_side[i].second, o));
+  d.only_old = {"gone.json"};
+  d.only_new = {"new.json"};
+  EXPECT_FALSE(d.equal());
+  const std::string text = vlmfig::io::format_dir_diff(d, "base", "now", o);
+  // 0.01 / 1.01 and 0.02 / 1.02 relative to the larger value.
+  EXPECT_NE(text.find("  points[*].CL: 2 differ, largest rel 1.961e-02 (abs 1.000e-02) at c.json:points[0].CL"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("gone.json: only in base\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("new.json: only in now\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("b.json: DIFFERENT: 1 field(s)"), std::string::npos) << text;
+  EXPECT_NE(text.find("DIFFERENT: 2 file(s) compared, 2 differ"), std::string::npos) << text;
+  vlmfig::io::DirDiff same;
+  same.files.emplace_back("b.json", vlmfig::io::diff_results(a, a, o));
+  EXPECT_TRUE(same.equal());
+  EXPECT_NE(vlmfig::io::format_dir_diff(same, "base", "now", o).find("equal: 1 file(s) compared, 0 differ"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -236,34 +237,43 @@ nlohmann::json read_result_file(const std::string& path) {
   return j;
 }
 
-std::string format_diff(const DiffResult& d, const std::string& old_name, const std::string& new_name,
-                        const DiffOptions& opt) {
-  std::ostringstream o;
-  o << "--- " << old_name << "\n+++ " << new_name << "\n";
-  for (const auto& f : d.differences) {
-    o << f.path << ": " << f.old_value << " -> " << f.new_value;
-    if (f.numeric) o << "  (abs " << num("%.3e", f.abs_diff) << ", rel " << num("%.3e", f.rel_diff) << ")";
-    o << "\n";
+namespace {
+
+// A path with every index as [*]: points[3].strips[2].cl -> points[*].strips[*].cl.
+std::string field_of(const std::string& path) {
+  std::string key;
+  for (const auto& c : components(path)) key += c[0] == '[' ? std::string("[*]") : (key.empty() ? "" : ".") + c;
+  return key.empty() ? path : key;
+}
+
+std::string tolerance_text(const DiffOptions& opt) {
+  return "rtol " + num("%g", opt.rtol) + ", atol " + num("%g", opt.atol);
+}
+
+void write_summary(std::ostringstream& o, const std::vector<FieldSummary>& s, bool folders) {
+  if (s.empty()) return;
+  o << "per field (largest relative difference first):\n";
+  for (const auto& f : s) {
+    o << "  " << f.field << ": " << f.count << " differ";
+    if (f.numeric)
+      o << ", largest rel " << num("%.3e", f.max_rel) << " (abs " << num("%.3e", f.max_abs) << ")";
+    // A whole object or array on one side only is shown cut (--detail has it whole).
+    auto cut = [](const std::string& v) { return v.size() > 80 ? v.substr(0, 77) + "..." : v; };
+    o << " at " << f.where << ": " << cut(f.old_value) << " -> " << cut(f.new_value) << "\n";
   }
-  const std::string tol = "rtol " + num("%g", opt.rtol) + ", atol " + num("%g", opt.atol);
+  if (folders) o << "(per file below; every field with --detail)\n";
+}
+
+// The verdict line of one diff (no trailing newline).
+std::string verdict(const DiffResult& d, const DiffOptions& opt) {
+  std::ostringstream o;
+  const std::string tol = tolerance_text(opt);
   const std::string scope = opt.coefficients_only ? " (coefficients only)" : "";
   if (d.equal()) {
     o << "equal" << scope << ": all " << d.compared_numbers << " numbers agree within " << tol
       << (d.max_rel_within == 0.0 ? " (all identical)"
-                                  : "; the largest relative difference is " + num("%.3e", d.max_rel_within))
-      << "\n";
+                                  : "; the largest relative difference is " + num("%.3e", d.max_rel_within));
     return o.str();
-  }
-  if (d.differences.size() > 10) {
-    std::map<std::string, int> by_field;  // indices as [*]
-    for (const auto& f : d.differences) {
-      std::string key;
-      for (const auto& c : components(f.path))
-        key += c[0] == '[' ? std::string("[*]") : (key.empty() ? "" : ".") + c;
-      ++by_field[key];
-    }
-    o << "differences by field:\n";
-    for (const auto& [k, n] : by_field) o << "  " << k << ": " << n << "\n";
   }
   const int numeric = static_cast<int>(std::count_if(d.differences.begin(), d.differences.end(),
                                                      [](const FieldDiff& f) { return f.numeric; }));
@@ -274,6 +284,125 @@ std::string format_diff(const DiffResult& d, const std::string& old_name, const 
   if (d.numbers_within > 0)
     o << "; the other " << d.numbers_within << " numbers agree"
       << (d.max_rel_within == 0.0 ? " exactly" : " to within " + num("%.3e", d.max_rel_within) + " relative");
+  return o.str();
+}
+
+void write_detail(std::ostringstream& o, const DiffResult& d, const std::string& prefix) {
+  for (const auto& f : d.differences) {
+    o << prefix << f.path << ": " << f.old_value << " -> " << f.new_value;
+    if (f.numeric) o << "  (abs " << num("%.3e", f.abs_diff) << ", rel " << num("%.3e", f.rel_diff) << ")";
+    o << "\n";
+  }
+}
+
+}  // namespace
+
+std::vector<FieldSummary> summarize(const std::vector<std::pair<std::string, const DiffResult*>>& diffs) {
+  std::map<std::string, FieldSummary> by_field;
+  for (const auto& [file, d] : diffs)
+    for (const auto& f : d->differences) {
+      const std::string key = field_of(f.path);
+      auto& s = by_field[key];
+      const bool first = s.count == 0;
+      s.field = key;
+      ++s.count;
+      // The largest numeric difference names the place; a non-numeric one
+      // (a string, a missing key) only while no number differs.
+      if (first || (f.numeric && (!s.numeric || f.rel_diff > s.max_rel))) {
+        s.where = file.empty() ? f.path : file + ":" + f.path;
+        s.old_value = f.old_value;
+        s.new_value = f.new_value;
+        if (f.numeric) {
+          s.max_rel = f.rel_diff;
+          s.max_abs = f.abs_diff;  // at the same place
+        }
+      }
+      s.numeric = s.numeric || f.numeric;
+    }
+  std::vector<FieldSummary> out;
+  for (auto& [k, s] : by_field) out.push_back(s);
+  std::stable_sort(out.begin(), out.end(), [](const FieldSummary& a, const FieldSummary& b) {
+    if (a.numeric != b.numeric) return !a.numeric;  // a changed string or missing key first: structural
+    return a.max_rel > b.max_rel;
+  });
+  return out;
+}
+
+std::string format_diff(const DiffResult& d, const std::string& old_name, const std::string& new_name,
+                        const DiffOptions& opt) {
+  std::ostringstream o;
+  o << "--- " << old_name << "\n+++ " << new_name << "\n";
+  write_summary(o, summarize({{"", &d}}), false);
+  if (opt.detail) {
+    if (!d.equal()) o << "every differing field:\n";
+    write_detail(o, d, "  ");
+  } else if (!d.equal()) {
+    o << "(every differing field: --detail)\n";
+  }
+  o << verdict(d, opt) << "\n";
+  return o.str();
+}
+
+bool DirDiff::equal() const {
+  return only_old.empty() && only_new.empty() &&
+         std::all_of(files.begin(), files.end(), [](const auto& f) { return f.second.equal(); });
+}
+
+namespace {
+std::set<std::string> json_files(const std::string& dir) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) throw DiffInputError(dir + ": not a folder");
+  std::set<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+    if (e.path().extension() == ".json" && e.is_regular_file()) names.insert(e.path().filename().string());
+  if (ec) throw DiffInputError(dir + ": cannot list the folder (" + ec.message() + ")");
+  return names;
+}
+}  // namespace
+
+DirDiff diff_result_dirs(const std::string& old_dir, const std::string& new_dir, const DiffOptions& opt) {
+  const auto a = json_files(old_dir), b = json_files(new_dir);
+  if (a.empty() && b.empty()) throw DiffInputError(old_dir + " and " + new_dir + ": no *.json result in either folder");
+  DirDiff d;
+  for (const auto& n : a) {
+    if (!b.count(n)) {
+      d.only_old.push_back(n);
+      continue;
+    }
+    const auto x = read_result_file((std::filesystem::path(old_dir) / n).string());
+    const auto y = read_result_file((std::filesystem::path(new_dir) / n).string());
+    try {
+      d.files.emplace_back(n, diff_results(x, y, opt));
+    } catch (const DiffInputError& e) {
+      throw DiffInputError(n + ": " + e.what());
+    }
+  }
+  for (const auto& n : b)
+    if (!a.count(n)) d.only_new.push_back(n);
+  return d;
+}
+
+std::string format_dir_diff(const DirDiff& d, const std::string& old_name, const std::string& new_name,
+                            const DiffOptions& opt) {
+  std::ostringstream o;
+  o << "--- " << old_name << "/\n+++ " << new_name << "/\n";
+  std::vector<std::pair<std::string, const DiffResult*>> all;
+  for (const auto& [n, r] : d.files) all.emplace_back(n, &r);
+  write_summary(o, summarize(all), true);
+  for (const auto& n : d.only_old) o << n << ": only in " << old_name << "\n";
+  for (const auto& n : d.only_new) o << n << ": only in " << new_name << "\n";
+  int differ = 0;
+  for (const auto& [n, r] : d.files) {
+    if (r.equal()) continue;
+    ++differ;
+    o << n << ": " << verdict(r, opt) << "\n";
+    if (opt.detail) write_detail(o, r, "  ");
+  }
+  const std::size_t missing = d.only_old.size() + d.only_new.size();
+  o << (d.equal() ? "equal" : "DIFFERENT") << (opt.coefficients_only ? " (coefficients only)" : "") << ": "
+    << d.files.size() << " file(s) compared, " << differ << " differ beyond " << tolerance_text(opt);
+  if (missing > 0) o << ", " << missing << " on one side only";
+  if (!d.equal() && !opt.detail) o << " (every differing field: --detail)";
   o << "\n";
   return o.str();
 }

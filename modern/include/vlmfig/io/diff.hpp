@@ -14,6 +14,13 @@
 // error (DiffInputError): a typo must not pass as "equal".
 // coefficients_only compares only each point's operating point, force and
 // moment coefficients and derivatives (not strips, wake, rcond, geometry).
+//
+// The report (format_diff) is summary first: one line per field with the
+// indices as [*] (points[*].CL, points[*].strips[*].circulation): how many
+// differ, the largest difference and where; the field-by-field lines only
+// with DiffOptions::detail (`vlmfig diff --detail`). Two folders
+// (diff_result_dirs) pair their *.json files by name and summarise per
+// field over all files, the largest difference named FILE:PATH.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -33,6 +40,7 @@ struct DiffOptions {
   double atol = 1e-12;
   std::vector<std::string> ignore;  // patterns of fields to skip (above)
   bool coefficients_only = false;
+  bool detail = false;  // format_diff: also every differing field, one line each
 };
 
 struct FieldDiff {
@@ -51,13 +59,39 @@ struct DiffResult {
   bool equal() const { return differences.empty(); }
 };
 
+// One line of the summary: the differing fields that share `field` (their
+// path with every index as [*]), the largest relative difference among them
+// and where it is (`where`: the path, prefixed "FILE:" in a folder diff).
+struct FieldSummary {
+  std::string field;
+  int count = 0;
+  bool numeric = false;  // at least one differing number (else only values/keys differ)
+  double max_rel = 0.0, max_abs = 0.0;  // the largest relative difference, and the absolute one at that place
+  std::string where, old_value, new_value;
+};
+
+// The summary of one or more diffs, largest relative difference first.
+std::vector<FieldSummary> summarize(const std::vector<std::pair<std::string, const DiffResult*>>& diffs);
+
+// Two folders: every *.json file of either, paired by name.
+struct DirDiff {
+  std::vector<std::pair<std::string, DiffResult>> files;  // in both, by name
+  std::vector<std::string> only_old, only_new;
+  bool equal() const;
+};
+// Throws DiffInputError (not a folder, a file that is not a result, no
+// *.json in either folder).
+DirDiff diff_result_dirs(const std::string& old_dir, const std::string& new_dir, const DiffOptions& opt = {});
+std::string format_dir_diff(const DirDiff& d, const std::string& old_name, const std::string& new_name,
+                            const DiffOptions& opt);
+
 // Throws DiffInputError unless both are vlmfig-result/1 documents.
 DiffResult diff_results(const nlohmann::json& old_doc, const nlohmann::json& new_doc, const DiffOptions& opt = {});
 // Reads and parses a file; throws DiffInputError (missing file, not JSON,
 // schema mismatch) with a message naming the file.
 nlohmann::json read_result_file(const std::string& path);
-// Human-readable report; `old_name`/`new_name` label the sides. Beyond 10
-// differences it ends with their count per field, indices as [*].
+// Human-readable report; `old_name`/`new_name` label the sides: the summary
+// per field, every differing field only with opt.detail, then the verdict.
 std::string format_diff(const DiffResult& d, const std::string& old_name, const std::string& new_name,
                         const DiffOptions& opt);
 

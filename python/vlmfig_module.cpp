@@ -196,25 +196,25 @@ std::string dict_to_toml(const py::dict& d) {
 // --------------------------------------------------------------- case input
 
 vlmfig::Case load_case(const py::handle& obj, const std::optional<std::string>& variant) {
-  vlmfig::Case c;
-  if (is_table(obj)) {
-    const std::string text = dict_to_toml(py::reinterpret_borrow<py::dict>(obj));
-    c = vlmfig::io::parse_case(text, "<dict>");
-  } else {
-    const py::object os = py::module_::import("os");
-    if (!py::isinstance<py::str>(obj) && !py::hasattr(obj, "__fspath__"))
-      throw py::type_error("case must be a dict (the TOML structure) or the path of a TOML file (str or "
-                           "os.PathLike)");
-    const py::object p = os.attr("fspath")(obj);
-    if (!py::isinstance<py::str>(p)) throw py::type_error("case path must be a str path");
-    c = vlmfig::io::read_case_file(p.cast<std::string>());
-  }
+  // As the CLI's --variant: the preset first, then the case's own [model]
+  // switches (io::parse_case).
+  std::optional<vlmfig::Variant> preset;
   if (variant) {
-    if (*variant == "legacy") c.model = vlmfig::model_preset(vlmfig::Variant::legacy);
-    else if (*variant == "reference") c.model = vlmfig::model_preset(vlmfig::Variant::reference);
+    if (*variant == "legacy") preset = vlmfig::Variant::legacy;
+    else if (*variant == "reference") preset = vlmfig::Variant::reference;
     else throw vlmfig::io::CaseError("variant", "must be \"legacy\" or \"reference\", got \"" + *variant + "\"");
   }
-  return c;
+  if (is_table(obj)) {
+    const std::string text = dict_to_toml(py::reinterpret_borrow<py::dict>(obj));
+    return vlmfig::io::parse_case(text, "<dict>", preset);
+  }
+  const py::object os = py::module_::import("os");
+  if (!py::isinstance<py::str>(obj) && !py::hasattr(obj, "__fspath__"))
+    throw py::type_error("case must be a dict (the TOML structure) or the path of a TOML file (str or "
+                         "os.PathLike)");
+  const py::object p = os.attr("fspath")(obj);
+  if (!py::isinstance<py::str>(p)) throw py::type_error("case path must be a str path");
+  return vlmfig::io::read_case_file(p.cast<std::string>(), nullptr, preset);
 }
 
 // ------------------------------------------------------------ result output

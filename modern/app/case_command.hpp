@@ -5,6 +5,7 @@
 
 #include <exception>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "commands.hpp"
@@ -18,13 +19,17 @@ namespace vlmfig::cli {
 
 // --variant legacy|reference (empty: the case's [model]).
 inline void add_variant_option(CLI::App* cmd, std::string& variant) {
-  cmd->add_option("--variant", variant, "override [model] variant")->check(CLI::IsMember({"legacy", "reference"}));
+  cmd->add_option("--variant", variant,
+                  "start [model] from this preset, then apply the case's own [model] switches")
+      ->check(CLI::IsMember({"legacy", "reference"}));
 }
 
-// Replaces the case's [model] by the preset --variant names, if any.
-inline void apply_variant(vlmfig::Case& c, const std::string& variant) {
-  if (variant == "legacy") c.model = vlmfig::model_preset(vlmfig::Variant::legacy);
-  if (variant == "reference") c.model = vlmfig::model_preset(vlmfig::Variant::reference);
+// The preset --variant names (nullopt: the case's own [model] variant), for
+// io::read_case_file, which applies the case's own switches on top of it.
+inline std::optional<vlmfig::Variant> variant_override(const std::string& variant) {
+  if (variant == "legacy") return vlmfig::Variant::legacy;
+  if (variant == "reference") return vlmfig::Variant::reference;
+  return std::nullopt;
 }
 
 // Runs `body` (returning the exit code) for `vlmfig NAME CASE ...`: a bad

@@ -42,8 +42,7 @@ std::pair<CLI::App*, Runner> add_converge(CLI::App& app, const Context&) {
   add_variant_option(cmd, o->variant);
   return {cmd, [o] {
             return run_case_command("converge", o->case_file, [&] {
-              vlmfig::Case c = vlmfig::io::read_case_file(o->case_file);
-              apply_variant(c, o->variant);
+              vlmfig::Case c = vlmfig::io::read_case_file(o->case_file, nullptr, variant_override(o->variant));
               const auto lattices = vlmfig::parse_lattice_list(o->lattices);
               Output out(o->output);
               out.refuse_input(o->case_file);

@@ -21,6 +21,7 @@
 #include <optional>
 #include <sstream>
 
+#include "case_command.hpp"
 #include "commands.hpp"
 #include "output.hpp"
 #include "vlmfig/analysis.hpp"
@@ -225,7 +226,7 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
       ->capture_default_str();
   run->add_option("-o,--output", o->output,
                   "output file (default: stdout); written atomically, completed points journalled in FILE.partial");
-  run->add_option("--variant", o->variant, "override [model] variant (default: the case's)")
+  run->add_option("--variant", o->variant, "start [model] from this preset, then apply the case's own [model] switches (default: the case's variant)")
       ->check(CLI::IsMember({"legacy", "reference"}));
   run->add_option("--method", o->method, "override [model] method: the engine (default: the case's)")
       ->check(CLI::IsMember({"vortex-lattice", "lifting-line"}));
@@ -268,10 +269,8 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
             return guarded(o->case_file, [&] {
               using vlmfig::io::SweepError;
               std::string case_bytes;  // read once: a piped case has its bytes only once
-              vlmfig::Case c = vlmfig::io::read_case_file(o->case_file, &case_bytes);
-              if (o->variant == "legacy") c.model = vlmfig::model_preset(vlmfig::Variant::legacy);
-              if (o->variant == "reference") c.model = vlmfig::model_preset(vlmfig::Variant::reference);
-              if (!o->variant.empty()) vlmfig::io::check_case(c);  // e.g. alpha = 0 is valid for reference only
+              // --variant: the preset, then the case's own [model] switches (validated after both).
+              vlmfig::Case c = vlmfig::io::read_case_file(o->case_file, &case_bytes, variant_override(o->variant));
               if (!o->method.empty()) {
                 c.method = o->method == "lifting-line" ? vlmfig::Method::lifting_line : vlmfig::Method::vortex_lattice;
                 vlmfig::io::check_case(c);
@@ -307,6 +306,7 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
                                                                    VLMFIG_VERSION);
               if (shard) meta.shard = vlmfig::io::ShardInfo{shard->index, shard->count, total};
               meta.title = c.title;
+              meta.model = vlmfig::io::model_json(c.model);
 
               // The journal of completed points (with -o FILE and the modern solver).
               std::vector<vlmfig::PointResult> kept;

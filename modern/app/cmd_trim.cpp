@@ -69,8 +69,7 @@ std::pair<CLI::App*, Runner> add_trim(CLI::App& app, const Context&) {
   add_variant_option(cmd, o->variant);
   return {cmd, [o] {
             return run_case_command("trim", o->case_file, [&] {
-              vlmfig::Case c = vlmfig::io::read_case_file(o->case_file);
-              apply_variant(c, o->variant);
+              vlmfig::Case c = vlmfig::io::read_case_file(o->case_file, nullptr, variant_override(o->variant));
               vlmfig::TrimRequest req;
               req.target_CL = o->cl;
               req.max_deflection_deg = o->max_deflection;

@@ -19,8 +19,10 @@
 #include <thread>
 
 #include "cli_process.hpp"
+#include "vlmfig/io/diff.hpp"
 #include "vlmfig/io/sweep.hpp"
 #include "vlmfig/io/writers.hpp"
+#include "vlmfig/model.hpp"
 #include "test_util.hpp"
 #include "../support/scratch.hpp"
 
@@ -421,6 +423,47 @@ variant = "reference"
   const Cli f = run("run " + q(flat) + " --progress", d);
   ASSERT_EQ(f.status, 0) << f.err;
   EXPECT_EQ(f.err.find("wake pass"), std::string::npos) << f.err;
+  fs::remove_all(d);
+}
+
+// --variant X: the preset first, then the case's own [model] switches (the
+// example sets leading_edge_cranks_used = true, which the legacy preset
+// leaves false); the result records every switch it ran with.
+TEST(CliVariant, PresetFirstThenTheCasesOwnSwitchesAndTheResultRecordsThem) {
+  const fs::path d = fresh_dir("variant_override");
+  const std::string example = slurp(fs::path(VLMFIG_EXAMPLES_DIR) / "cranked_leading_edge_flap.toml");
+  ASSERT_NE(example.find("[model]\nleading_edge_cranks_used = true\n"), std::string::npos)
+      << "the example no longer sets the switch this test is about";
+  const fs::path over = write(d / "case.toml", example);
+  std::string explicit_text = example;
+  explicit_text.replace(explicit_text.find("[model]\n"), 8, "[model]\nvariant = \"legacy\"\n");
+  const fs::path expl = write(d / "explicit.toml", explicit_text);
+  const Cli a = run("run " + q(over) + " --variant legacy --quiet -o " + q(d / "a.json"), d);
+  const Cli b = run("run " + q(expl) + " --quiet -o " + q(d / "b.json"), d);
+  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_EQ(b.status, 0) << b.err;
+  const auto ja = vlmfig::io::read_result_file((d / "a.json").string());
+  const auto jb = vlmfig::io::read_result_file((d / "b.json").string());
+  vlmfig::Model want = vlmfig::model_preset(vlmfig::Variant::legacy);
+  want.leading_edge_cranks_used = true;
+  ASSERT_TRUE(ja.contains("model")) << "the result does not record its switches";
+  EXPECT_EQ(ja["model"], vlmfig::io::model_json(want)) << ja["model"].dump(1);
+  EXPECT_EQ(ja["variant"], "legacy");
+  // --variant legacy on the case = variant = "legacy" written in the case.
+  vlmfig::io::DiffOptions o;
+  o.ignore = {"case_fingerprint"};  // hashes the case file's bytes, which differ by the variant line
+  const auto diff = vlmfig::io::diff_results(jb, ja, o);
+  EXPECT_TRUE(diff.equal()) << vlmfig::io::format_diff(diff, "variant in the case", "--variant legacy", o);
+  // The switch changes the numbers here (else the comparison above proves nothing).
+  std::string plain_text = explicit_text;
+  const std::string sw = "leading_edge_cranks_used = true\n";
+  const std::string head = "[model]\nvariant = \"legacy\"\n";
+  plain_text.erase(plain_text.find(head + sw) + head.size(), sw.size());
+  ASSERT_EQ(plain_text.find("\n" + sw), std::string::npos) << plain_text;
+  const fs::path plain = write(d / "plain.toml", plain_text);
+  const Cli c = run("run " + q(plain) + " --quiet -o " + q(d / "c.json"), d);
+  ASSERT_EQ(c.status, 0) << c.err;
+  EXPECT_FALSE(vlmfig::io::diff_results(jb, vlmfig::io::read_result_file((d / "c.json").string()), o).equal());
   fs::remove_all(d);
 }
 

@@ -307,6 +307,7 @@ std::pair<Result, ResultMeta> merge_shards(const std::vector<std::pair<std::stri
   ResultMeta meta;
   meta.case_fingerprint = fingerprint;
   meta.title = header.contains("title") && header.at("title").is_string() ? header.at("title").get<std::string>() : "";
+  if (header.contains("model") && header.at("model").is_object()) meta.model = header.at("model");
   return {base, meta};
 }
 

@@ -315,12 +315,14 @@ void read_surface(const toml::table& t, SurfaceShape& sh) {
   }
 }
 
-void read_model(const toml::table& t, Model& m) {
+void read_model(const toml::table& t, Model& m, std::optional<Variant> variant) {
   const std::string s = "model";
   std::vector<std::string> allowed{"variant", "method", "lifting_line", "leading_edge"};  // method, lifting_line: read_method
   for (const auto& sw : model_switches()) allowed.emplace_back(sw.key);
   check_keys(t, s, allowed);
-  if (const toml::node* v = t.get("variant")) {
+  if (variant) {
+    m = model_preset(*variant);  // --variant: the preset, then the case's own switches below
+  } else if (const toml::node* v = t.get("variant")) {
     const std::string var = get_string(*v, "model.variant");
     if (var == "legacy") m = model_preset(Variant::legacy);
     else if (var == "reference") m = model_preset(Variant::reference);
@@ -563,7 +565,7 @@ void duplicate_key_check(std::string_view text, const toml::parse_error& e) {
 
 }  // namespace
 
-Case parse_case(std::string_view text, std::string_view source_name) {
+Case parse_case(std::string_view text, std::string_view source_name, std::optional<Variant> variant) {
   // A UTF-8 byte-order mark (as some editors write) is not part of the text.
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   toml::table root;
@@ -591,8 +593,9 @@ Case parse_case(std::string_view text, std::string_view source_name) {
   if (const toml::node* n = root.get("flight")) read_flight(get_table(*n, "flight"), c.flight);
   if (const toml::node* n = root.get("reference")) read_reference(get_table(*n, "reference"), c.reference);
   if (const toml::node* n = root.get("derivatives")) read_derivatives(get_table(*n, "derivatives"), c.derivatives);
+  if (variant) c.model = model_preset(*variant);
   if (const toml::node* n = root.get("model")) {
-    read_model(get_table(*n, "model"), c.model);
+    read_model(get_table(*n, "model"), c.model, variant);
     read_method(get_table(*n, "model"), c);
   }
   if (const toml::node* n = root.get("section")) read_section(get_table(*n, "section"), c.section, source_name);
@@ -647,9 +650,9 @@ std::string read_case_bytes(const std::filesystem::path& path) {
   return text;
 }
 
-Case read_case_file(const std::filesystem::path& path, std::string* bytes) {
+Case read_case_file(const std::filesystem::path& path, std::string* bytes, std::optional<Variant> variant) {
   std::string text = read_case_bytes(path);
-  Case c = parse_case(text, path.string());
+  Case c = parse_case(text, path.string(), variant);
   if (bytes) *bytes = std::move(text);
   return c;
 }

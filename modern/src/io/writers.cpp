@@ -120,6 +120,13 @@ std::string record_checksum(std::string_view bytes) {
 
 nlohmann::json to_json(const Result& r) { return to_json(r, ResultMeta{}); }
 
+nlohmann::json model_json(const Model& m) {
+  nlohmann::json j = nlohmann::json::object();
+  j["leading_edge"] = std::string(to_string(m.leading_edge));
+  for (const auto& sw : model_switches()) j[std::string(sw.key)] = m.*(sw.member);
+  return j;
+}
+
 nlohmann::json to_json(const Result& r, const ResultMeta& meta) {
   using nlohmann::json;
   json j;
@@ -130,6 +137,7 @@ nlohmann::json to_json(const Result& r, const ResultMeta& meta) {
   if (r.method == Method::lifting_line) j["method"] = "lifting_line";
   if (!meta.case_fingerprint.empty()) j["case_fingerprint"] = meta.case_fingerprint;
   if (!meta.title.empty()) j["title"] = meta.title;  // the case's title (plot titles; trim writes it too)
+  if (!meta.model.is_null()) j["model"] = meta.model;
   if (meta.shard)
     j["shard"] = {{"index", meta.shard->index},
                   {"count", meta.shard->count},
@@ -351,6 +359,7 @@ ResultMeta meta_from_json(const nlohmann::json& j) {
   if (j.contains("case_fingerprint") && j.at("case_fingerprint").is_string())
     m.case_fingerprint = j.at("case_fingerprint").get<std::string>();
   if (j.contains("title") && j.at("title").is_string()) m.title = j.at("title").get<std::string>();
+  if (j.contains("model") && j.at("model").is_object()) m.model = j.at("model");
   if (j.contains("shard")) {
     const auto& s = j.at("shard");
     if (!s.is_object() || !s.contains("index") || !s.contains("count") || !s.contains("total_points") ||

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -24,11 +25,17 @@ class CaseError : public std::runtime_error {
 };
 
 // Parses and validates (validate()); throws CaseError on the first problem.
-Case parse_case(std::string_view toml_text, std::string_view source_name = "<string>");
+// `variant` (the CLI's --variant) replaces the case's [model] variant: the
+// model starts from that preset and the case's own [model] switches
+// (leading_edge and every key of model_switches()) are applied on top, so
+// an explicit switch is never dropped; the case's variant key is ignored.
+Case parse_case(std::string_view toml_text, std::string_view source_name = "<string>",
+                std::optional<Variant> variant = std::nullopt);
 // Reads the file once (a pipe, FIFO or /dev/stdin gives its bytes only
 // once), at most 1 MiB: `bytes`, if given, receives exactly the bytes parsed
 // (the case fingerprint is computed from them).
-Case read_case_file(const std::filesystem::path& path, std::string* bytes = nullptr);
+Case read_case_file(const std::filesystem::path& path, std::string* bytes = nullptr,
+                    std::optional<Variant> variant = std::nullopt);
 // The bytes of a case file, read once and at most 1 MiB (CaseError beyond).
 std::string read_case_bytes(const std::filesystem::path& path);
 

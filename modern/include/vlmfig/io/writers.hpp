@@ -45,7 +45,14 @@ struct ResultMeta {
   std::string case_fingerprint;    // "" = not written
   std::optional<ShardInfo> shard;  // written only for a shard's output
   std::string title = {};          // the case's title; "" = not written (= {}: aggregates without it need no initializer)
+  // Every [model] switch the result was computed with (model_json); null =
+  // not written. The CLI writes it: a --variant run records the preset with
+  // the case's own switches applied on top.
+  nlohmann::json model = {};
 };
+
+// {"leading_edge": "sharp", "<switch>": bool, ...}: every switch of `m`.
+nlohmann::json model_json(const Model& m);
 
 // "fnv1a64:<16 hex digits>": FNV-1a (64 bit) of `bytes`. Guards records
 // against accidental change (an edit, a torn copy), not against forgery.

@@ -1,6 +1,8 @@
 # Golden regression references (label golden): the legacy variant's JSON
-# result of every case in cases/ must equal expected/<case>.json within
-# rtol 1e-10, atol 1e-12. Also the `vlmfig diff` CLI contract.
+# result of every case in cases/ must equal expected/<case>.json, the
+# reference variant's expected_reference/<case>.json, within rtol 1e-10,
+# atol 1e-12. The `vlmfig diff` contract (DiffCli, DiffLibrary) in the same
+# binary is labelled unit: golden is regression only, not validation.
 # Registered by tests/CMakeLists.txt.
 set(_w -Wall -Wextra -Wpedantic)
 if(VLMFIG_WERROR)
@@ -13,7 +15,5 @@ target_compile_definitions(golden_test PRIVATE
   VLMFIG_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   VLMFIG_CLI="$<TARGET_FILE:vlmfig_cli>")
 add_dependencies(golden_test vlmfig_cli)
-# The golden tests are also validation tests; a list in gtest_discover_tests
-# PROPERTIES keeps only its first item, so the second label is the directory's.
-set_property(DIRECTORY PROPERTY LABELS validation)
-gtest_discover_tests(golden_test PROPERTIES LABELS golden DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(golden_test TEST_FILTER "CaseMatrix/*" PROPERTIES LABELS golden DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(golden_test TEST_FILTER "Diff*" PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -148,6 +148,7 @@ TEST_P(CrossCheck, LegacyVariantMatchesFortranPort) {
       {"CM_vortex", modern.loads.CM_vortex},       {"CM", modern.loads.CM},
       {"Kp", modern.loads.Kp},                     {"Kv", modern.loads.Kv}};
   double worst = 0.0;
+  bool failed = false;
   for (const auto& [key, value] : m) {
     const double ref = port.num(key);
     const double diff = std::fabs(value - ref);
@@ -156,9 +157,12 @@ TEST_P(CrossCheck, LegacyVariantMatchesFortranPort) {
     worst = std::max(worst, rel);
     csv() << xc.name << "," << key << "," << std::setprecision(17) << value << "," << ref << ","
           << rel << "," << port.str("converged") << "," << port.str("ncount") << "\n";
-    EXPECT_LE(diff, kRelTol * scale + kAbsFloor)
-        << xc.name << " " << key << ": modern " << value << " fortran " << ref << "\n" << nml;
+    EXPECT_LE(diff, kRelTol * scale + kAbsFloor) << xc.name << " " << key << ": modern " << value << " fortran "
+                                                 << ref << " (rel " << rel << ", contract " << kRelTol << ")";
+    failed = failed || !(diff <= kRelTol * scale + kAbsFloor);
   }
+  // The namelist once per failing case, not once per failing field.
+  if (failed) ADD_FAILURE() << xc.name << ": the port ran this namelist:\n" << nml;
   EXPECT_EQ(modern.wake_record.converged, port.str("converged") == "yes") << xc.name;
   EXPECT_EQ(2 * modern.wake_record.iterations, static_cast<int>(port.num("ncount"))) << xc.name;
   std::printf("crosscheck %-32s max rel diff %.2e  (fortran ncount %s, converged %s)\n",

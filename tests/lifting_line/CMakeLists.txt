@@ -9,4 +9,6 @@ if(VLMFIG_WERROR)
   list(APPEND _w -Werror)
 endif()
 target_compile_options(lifting_line_tests PRIVATE ${_w})
+# Also unit (the directory's label): -L unit runs every test of the modern library.
+set_property(DIRECTORY PROPERTY LABELS unit)
 gtest_discover_tests(lifting_line_tests PROPERTIES LABELS lifting_line DISCOVERY_TIMEOUT 60)

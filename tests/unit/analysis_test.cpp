@@ -274,6 +274,9 @@ struct SwitchCase {
   double cl, cm;
 };
 
+// The switch's name, not the struct's raw bytes, in gtest's and ctest's test list.
+void PrintTo(const SwitchCase& s, std::ostream* os) { *os << s.name; }
+
 class SwitchMatchesWhatIfBuild : public ::testing::TestWithParam<SwitchCase> {};
 
 TEST_P(SwitchMatchesWhatIfBuild, ListedCase) {

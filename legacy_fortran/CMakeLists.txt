@@ -58,6 +58,12 @@ add_legacy_exe(vlmfig-legacy-check ${LF}/TOO.FOR ${LF}/nml ON ${LF}/vlmnml.f)
 #    replacement must match exactly once, so a change to TOO.FOR that breaks
 #    the pattern fails the configure step instead of building a wrong variant.
 file(READ ${LF}/TOO.FOR VLMFIG_TOO_TEXT)
+# The variants (and the library of section 6) are written at configure time
+# from TOO.FOR's text, and the BLOK.FOR check below reads BLOK.FOR: an edit
+# of either re-runs the configure step on the next build, which rewrites the
+# variant sources (configure_file: only those whose text changed), so
+# vlmfig-legacy-alt-* and vlmfig_legacy_listed_lib are rebuilt (issue 24).
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${LF}/TOO.FOR ${LF}/BLOK.FOR)
 # write_too_variant(TAG OUT OLD1 NEW1 [OLD2 NEW2 ...]): writes TOO.FOR with
 # every OLD replaced by its NEW to alt/TOO_TAG.FOR (path in OUT); every OLD
 # must occur in TOO.FOR exactly once.

@@ -14,3 +14,22 @@ foreach(sub IN LISTS _suites)
     add_subdirectory(${sub})
   endif()
 endforeach()
+
+# Every generated file at once (scripts/regenerate.sh lists them and the one
+# command behind each): `cmake --build build --target regenerate` rewrites
+# them, `--target regenerate-check` lists what would change (writes nothing).
+find_program(VLMFIG_REGEN_BASH bash)
+if(VLMFIG_REGEN_BASH)
+  foreach(_mode regenerate regenerate-check)
+    set(_flag "")
+    if(_mode STREQUAL "regenerate-check")
+      set(_flag "--check")
+    endif()
+    add_custom_target(${_mode}
+      COMMAND ${VLMFIG_REGEN_BASH} ${PROJECT_SOURCE_DIR}/scripts/regenerate.sh ${_flag} ${PROJECT_BINARY_DIR}
+      DEPENDS vlmfig_cli vlmfig-legacy bad_input_test
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+      USES_TERMINAL
+      VERBATIM)
+  endforeach()
+endif()

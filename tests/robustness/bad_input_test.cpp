@@ -23,6 +23,7 @@
 #include "vlmfig/io/writers.hpp"
 #include "vlmfig/solver.hpp"
 #include "../support/scratch.hpp"
+#include "../support/stale.hpp"
 
 namespace fs = std::filesystem;
 
@@ -530,6 +531,8 @@ TEST(BadInput, ReportIsCurrent) {
     std::ofstream(path, std::ios::binary) << text;
     return;
   }
-  EXPECT_EQ(slurp(path), text) << path << " is stale: regenerate with "
-                               << "`VLMFIG_UPDATE_REPORTS=1 ctest --test-dir build -R BadInput`";
+  const std::string committed = slurp(path);
+  EXPECT_TRUE(committed == text) << vlmfig_test::stale_message(
+      "reports/robustness.md", committed, text,
+      "VLMFIG_UPDATE_REPORTS=1 build/bin/bad_input_test --gtest_filter=BadInput.ReportIsCurrent");
 }

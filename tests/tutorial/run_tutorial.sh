@@ -60,7 +60,8 @@ for d in figures results; do
   fi
   for f in $fresh; do
     if [ -f "$src/$f" ] && ! cmp -s "$work/$f" "$src/$f"; then
-      echo "run_tutorial: docs/tutorial/$f is not what the tutorial's commands produce now" >&2
+      echo "run_tutorial: docs/tutorial/$f is not what the tutorial's commands produce now; first lines of the diff:" >&2
+      diff -u "$src/$f" "$work/$f" 2>&1 | head -12 | sed 's/^/    /' >&2 || true
       status=1
     fi
   done

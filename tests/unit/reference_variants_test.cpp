@@ -5,6 +5,7 @@
 
 #include "test_util.hpp"
 #include "vlmfig/variants.hpp"
+#include "../support/stale.hpp"
 
 using namespace vlmfig;
 
@@ -22,6 +23,7 @@ TEST(ReferenceVariants, DocumentedEffectTableIsTheGeneratedOne) {
   ASSERT_LT(start, e);
   const std::string embedded = doc.substr(start, e - start);
   const std::string generated = variant_effect_table();
-  EXPECT_EQ(embedded, generated) << "regenerate docs/variants.md's table from vlmfig::variant_effect_table():\n"
-                                 << generated;
+  EXPECT_TRUE(embedded == generated) << vlmfig_test::stale_message(
+      "docs/variants.md (the effect table)", embedded, generated,
+      "build/bin/vlmfig variants --update docs/variants.md");
 }

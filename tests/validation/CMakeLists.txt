@@ -17,7 +17,18 @@ target_compile_definitions(validation_test PRIVATE
   VLMFIG_CLI="$<TARGET_FILE:vlmfig_cli>"
   VLMFIG_LEGACY="$<TARGET_FILE:vlmfig-legacy>")
 add_dependencies(validation_test vlmfig-legacy vlmfig_cli)
-gtest_discover_tests(validation_test PROPERTIES LABELS validation TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+# The report staleness test, the paper claims and the seven Accuracy* tests
+# compute overlapping engine runs (the report is their union): run as one
+# ctest test, one process, with one cached report::Runner
+# (shared_runner.hpp), each run is computed once, not once per test (issue
+# 24; the times are in the README's maintainer section). The gtest names and
+# their failures still show in its output; run one alone with
+# build/bin/validation_test --gtest_filter=NAME.
+set(_shared "Report.CommittedReportIsCurrent:PaperClaims.*:Accuracy*")
+gtest_discover_tests(validation_test TEST_FILTER "-${_shared}" PROPERTIES LABELS validation TIMEOUT 600
+                     DISCOVERY_TIMEOUT 60)
+add_test(NAME Validation.ReportClaimsAccuracy COMMAND validation_test --gtest_filter=${_shared})
+set_tests_properties(Validation.ReportClaimsAccuracy PROPERTIES LABELS validation TIMEOUT 900)
 
 # `cmake --build build --target report` regenerates reports/ (the one command).
 add_custom_target(report

@@ -29,6 +29,7 @@
 #include "vlmfig/report/dataset.hpp"
 #include "vlmfig/report/sim.hpp"
 #include "vlmfig/report/validation.hpp"
+#include "shared_runner.hpp"
 
 namespace vr = vlmfig::report;
 namespace {
@@ -45,7 +46,7 @@ const Compared& compared() {
   static const Compared c = [] {
     Compared out;
     out.all = vr::discover_datasets(kRoot / "validation_data");
-    vr::Runner runner(VLMFIG_LEGACY);
+    vr::Runner& runner = vlmfig_test::shared_runner();  // the report's runs, when it ran first
     for (int pass = 0; pass < 2; ++pass) {
       runner.set_collect(pass == 0);
       out.by_id.clear();

@@ -25,6 +25,8 @@
 #include "vlmfig/report/dataset.hpp"
 #include "vlmfig/report/report.hpp"
 #include "vlmfig/report/sim.hpp"
+#include "../support/stale.hpp"
+#include "shared_runner.hpp"
 #include "vlmfig/report/validation.hpp"
 
 namespace vr = vlmfig::report;
@@ -87,7 +89,7 @@ TEST(PaperClaims, EveryClaimHasAVerdictAndPortAgreesWithLegacyVariant) {
   for (const auto& d : ds)
     if (d.kind == "paper_claim") claims = &d;
   ASSERT_NE(claims, nullptr);
-  vr::Runner runner(VLMFIG_LEGACY);
+  vr::Runner& runner = vlmfig_test::shared_runner();  // shared with the report and accuracy tests
   runner.set_collect(true);
   (void)vr::check_claims(*claims, ds, runner);
   runner.run_pending();
@@ -130,15 +132,15 @@ TEST(Report, CommittedReportIsCurrent) {
   vr::ReportOptions o;
   o.root = kRoot;
   o.legacy_exe = VLMFIG_LEGACY;
-  const auto files = vr::generate_report(o);
+  const auto files = vr::generate_report(o, vlmfig_test::shared_runner());
   ASSERT_TRUE(files.count("accuracy.md"));
   bool stale = false;
   for (const auto& [name, text] : files) {
     const std::string committed = slurp(kRoot / "reports" / name);
     if (committed != text) {
       stale = true;
-      ADD_FAILURE() << "reports/" << name << " is stale: regenerate with `build/bin/vlmfig report` "
-                    << "(or `cmake --build build --target report`) and commit the result";
+      ADD_FAILURE() << vlmfig_test::stale_message("reports/" + name, committed, text,
+                                                   "build/bin/vlmfig report (or cmake --build build --target report)");
     }
   }
   // No files in reports/ that the generator does not write (besides README).
@@ -149,6 +151,24 @@ TEST(Report, CommittedReportIsCurrent) {
     }
   }
   EXPECT_FALSE(stale);
+}
+
+// README.md's Status quotes the committed report's at-a-glance block (one
+// line per data set and the cross-check), markers included, so the README
+// cannot claim a verdict the report does not give.
+TEST(Report, ReadmeStatusQuotesTheReport) {
+  const std::string report = slurp(kRoot / "reports" / "accuracy.md");
+  const std::string readme = slurp(kRoot / "README.md");
+  auto block = [](const std::string& text) {
+    const auto b = text.find(vr::kGlanceBegin), e = text.find(vr::kGlanceEnd);
+    return b == std::string::npos || e == std::string::npos || e < b ? std::string()
+                                                                      : text.substr(b, e + vr::kGlanceEnd.size() - b);
+  };
+  const std::string want = block(report), have = block(readme);
+  ASSERT_FALSE(want.empty()) << "reports/accuracy.md has no at-a-glance block (regenerate: build/bin/vlmfig report)";
+  ASSERT_FALSE(have.empty()) << "README.md's Status lacks the markers " << vr::kGlanceBegin << " ... " << vr::kGlanceEnd;
+  EXPECT_TRUE(want == have) << vlmfig_test::stale_message("README.md (Status: the accuracy block)", have, want,
+                                                          "python3 scripts/readme_status.py");
 }
 
 TEST(Report, DeterministicAcrossThreadCounts) {

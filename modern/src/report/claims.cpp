@@ -41,6 +41,11 @@ std::string g3(double v) {
   std::snprintf(b, sizeof b, "%.3g", v);
   return b;
 }
+// A figure that can be at round-off (a spread, a deviation): below 1e-12 it
+// prints as the bound "< 1e-12", not its last bits, which differ between
+// build types and compilers (-O2/-O3, FMA contraction), so the committed
+// report does not depend on them (issue 24).
+std::string g3_or_roundoff(double v) { return std::fabs(v) < 1e-12 ? std::string("< 1e-12") : g3(v); }
 
 struct Ctx {
   Runner& r;
@@ -265,7 +270,7 @@ std::map<std::string, Check> registry() {
                   for (std::size_t i = 0; i < r.size(); ++i) ge = ge && g[i] > r[i];
                   const double sf = spread(f), sr = spread(r);
                   return ClaimEngineValue{true,
-                                          "Kp spread 2..24 deg: flat " + g3(sf) + ", relaxed " + g3(sr) +
+                                          "Kp spread 2..24 deg: flat " + g3_or_roundoff(sf) + ", relaxed " + g3_or_roundoff(sr) +
                                               "; Kp(h/b 0.1) > Kp(free air) at every alpha: " + (ge ? "yes" : "no"),
                                           {sf, sr}, sf < 1e-3 && sr < 0.02 && ge};
                 },
@@ -277,8 +282,8 @@ std::map<std::string, Check> registry() {
                   const auto rp = map(c.run(wing(R, kAlphas2)), Kp);
                   const double sf = spread(f), sr = spread(r), sp = spread(rp);
                   return ClaimEngineValue{true,
-                                          "Kv spread 2..24 deg: flat " + g3(sf) + ", relaxed " + g3(sr) +
-                                              " (relaxed Kp spread " + g3(sp) + ")",
+                                          "Kv spread 2..24 deg: flat " + g3_or_roundoff(sf) + ", relaxed " + g3_or_roundoff(sr) +
+                                              " (relaxed Kp spread " + g3_or_roundoff(sp) + ")",
                                           {sf, sr, sp}, sf < 0.01 && sr > sp};
                 },
                 "Regression check: flat-wake Kv nearly constant, relaxed-wake Kv varies more than Kp.",
@@ -876,7 +881,7 @@ std::map<std::string, Check> registry() {
                                         std::fabs(L.Kv - L.CL_vortex / (ca * sa * sa)) / std::fabs(L.Kv)});
                       ++n;
                     }
-                  return ClaimEngineValue{true, "worst deviation " + g3(worst) + " over " + std::to_string(n) + " runs",
+                  return ClaimEngineValue{true, "worst deviation " + g3_or_roundoff(worst) + " over " + std::to_string(n) + " runs",
                                           {worst}, worst <= 1e-4};
                 },
                 "Output consistency of eq. 2.25 on every run.", "Eq. 2.25 does not hold to 1e-4 on some run."};

@@ -240,6 +240,91 @@ std::string svg_xy(const std::string& title, const std::string& xl, const std::s
 }
 
 // ------------------------------------------------------------ cross-check
+// A long line, cut at spaces into lines of at most `width` characters
+// (markdown joins them again); `indent` starts every line after the first.
+std::string wrap_text(const std::string& text, std::size_t width, const std::string& indent) {
+  std::string out, line;
+  std::istringstream words(text);
+  for (std::string w; words >> w;) {
+    if (!line.empty() && line.size() + 1 + w.size() > width) {
+      out += line + "\n";
+      line = indent;
+    }
+    line += (line.empty() || line == indent ? "" : " ") + w;
+  }
+  return out + line;
+}
+
+// The report as a reviewer reads it (issue 24): no line over 1000
+// characters. A table row that would be longer moves its long cells (over
+// 160 characters) into numbered notes under the table ("note 3" in the
+// cell), and every long line of prose or of a note is wrapped at 100.
+std::string readable_markdown(const std::string& md) {
+  constexpr std::size_t kMaxLine = 1000, kLongCell = 160, kWrap = 100;
+  std::istringstream in(md);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  std::ostringstream out;
+  int note = 0;
+  bool fence = false;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string& l = lines[i];
+    if (l.rfind("```", 0) == 0) fence = !fence;
+    if (fence || l.size() <= kMaxLine) {
+      out << l << "\n";
+      continue;
+    }
+    if (l.rfind("|", 0) != 0) {
+      out << wrap_text(l, kWrap, "") << "\n";
+      continue;
+    }
+    // A table: rewrite its long rows, then list the notes after its last row.
+    std::vector<std::string> notes;
+    std::size_t j = i;
+    for (; j < lines.size() && lines[j].rfind("|", 0) == 0; ++j) {
+      const std::string& row = lines[j];
+      if (row.size() <= kMaxLine) {
+        out << row << "\n";
+        continue;
+      }
+      std::string rewritten = "|";
+      std::size_t start = 1;
+      while (start < row.size()) {
+        std::size_t bar = row.find(" | ", start);
+        const bool last = bar == std::string::npos;
+        std::string cell = last ? row.substr(start) : row.substr(start, bar + 1 - start);
+        if (last && !cell.empty() && cell.back() == '|') cell.pop_back();
+        std::string trimmed = cell;
+        while (!trimmed.empty() && trimmed.front() == ' ') trimmed.erase(trimmed.begin());
+        while (!trimmed.empty() && trimmed.back() == ' ') trimmed.pop_back();
+        if (trimmed.size() > kLongCell) {
+          notes.push_back(std::to_string(++note) + ". " + trimmed);
+          trimmed = "note " + std::to_string(note);
+        }
+        rewritten += " " + trimmed + " |";
+        if (last) break;
+        start = bar + 2;
+      }
+      out << rewritten << "\n";
+    }
+    if (!notes.empty()) {
+      out << "\nNotes to the table above:\n\n";
+      for (const auto& n : notes) out << wrap_text(n, kWrap, "   ") << "\n";
+    }
+    i = j - 1;
+  }
+  return out.str();
+}
+
+// The lattice part of a set-up text ("10 x 9 (the port's largest lattice), 10
+// wake nodes ..." -> "10 x 9"): the at-a-glance line names only that.
+std::string setup_lattice(const std::string& setup) {
+  const auto cut = setup.find_first_of("(,;");
+  std::string s = setup.substr(0, cut);
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s.empty() ? setup : s;
+}
+
 struct XRow {
   std::string name;
   std::map<std::string, double> rel;  // coefficient -> rel diff
@@ -683,8 +768,12 @@ std::filesystem::path find_repository_root(const std::filesystem::path& start) {
 }
 
 std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
-  const auto datasets = discover_datasets(opt.root / "validation_data");
   Runner runner(opt.legacy_exe, opt.threads);
+  return generate_report(opt, runner);
+}
+
+std::map<std::string, std::string> generate_report(const ReportOptions& opt, Runner& runner) {
+  const auto datasets = discover_datasets(opt.root / "validation_data");
   const bool ref = reference_available();
 
   // Pass 1: collect every run, then run them concurrently; pass 2: numbers.
@@ -706,6 +795,26 @@ std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
     }
   }
   const auto xrows = crosscheck(opt.root / "tests/golden/cases", opt.legacy_exe, std::max(2, opt.threads));
+  // The verdict against the contract (1e-9 relative), with the cases that
+  // break it named: not "round-off" when the check fails.
+  constexpr double kContract = 1e-9;  // issue 3's contract, tests/crosscheck
+  std::vector<std::string> beyond, not_run;
+  double worst_all = 0.0;
+  for (const auto& r : xrows) {
+    if (!r.ok) {
+      not_run.push_back(r.name);
+      continue;
+    }
+    double w = 0.0;
+    for (const auto& k : kCoeffs) w = std::max(w, r.rel.at(k));
+    worst_all = std::max(worst_all, w);
+    if (w > kContract) beyond.push_back(r.name + " (" + fm("%.1e", w) + ")");
+  }
+  auto join_names = [](const std::vector<std::string>& v) {
+    std::string out;
+    for (const auto& n : v) out += (out.empty() ? "" : ", ") + n;
+    return out;
+  };
 
   std::map<std::string, std::string> files;
   std::ostringstream md;
@@ -719,6 +828,54 @@ std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
   md << "Reference variant: **" << (ref ? "available" : "not available in this build") << "**";
   if (!ref) md << " (" << esc(reference_unavailable_reason()) << "); its columns read \"not available\" and fill in when it lands";
   md << ".\n\n";
+
+  // ---------------- at a glance (README.md's Status quotes this block)
+  md << "## At a glance\n\n"
+        "One line per data set: the verdict of the engine it is judged on (the reference variant, on its last "
+        "set-up: the finest lattice; the legacy variant where the reference does not run), that set-up, the "
+        "largest miss (engine - data beyond the point's tolerance) and the other engines' verdicts. Detail: "
+        "section 1 (every engine and set-up), section 2 (every point outside its tolerance, with its reason).\n\n"
+     << kGlanceBegin << "\n"
+     << "| data set | verdict | judged on | largest miss | other engines |\n|---|---|---|---|---|\n";
+  for (const auto& c : comps) {
+    if (!c.not_compared.empty()) continue;  // paper claims: section 5
+    const EngineRun* judged = nullptr;
+    for (const auto& r : c.runs)
+      if (r.available && !r.points.empty() && r.engine == Engine::reference) judged = &r;
+    if (!judged)
+      for (const auto& r : c.runs)
+        if (r.available && !r.points.empty() && r.engine == Engine::legacy) judged = &r;
+    if (!judged) continue;
+    const ComparedPoint* worst = nullptr;
+    int misses = 0, compared = 0;
+    for (const auto& p : judged->points) {
+      if (!p.ok || p.separate) continue;
+      ++compared;
+      if (!p.miss()) continue;
+      ++misses;
+      if (!worst || std::fabs(p.model - p.data) - p.tol > std::fabs(worst->model - worst->data) - worst->tol)
+        worst = &p;
+    }
+    std::string miss = "none (" + std::to_string(compared) + " points within tolerance)";
+    if (worst)
+      miss = std::to_string(misses) + " of " + std::to_string(compared) + "; largest " + esc(worst->label) + " (" +
+             esc(worst->group) + "): " + fm("%.4g", worst->model) + " vs data " + fm("%.4g", worst->data) +
+             ", tol " + fm("%.2g", worst->tol);
+    std::string others;
+    for (const auto& r : c.runs) {
+      if (&r == judged || !r.available || r.points.empty()) continue;
+      others += (others.empty() ? "" : "; ") + engine_name(r.engine) + " " + (r.pass ? "pass" : "fail") + " (" +
+                setup_lattice(r.setup) + ")";
+    }
+    md << "| " << c.ds->id << " | **" << (judged->pass ? "pass" : "fail") << "** | " << engine_name(judged->engine)
+       << ", " << esc(judged->setup) << " | " << miss << " | " << (others.empty() ? "-" : others) << " |\n";
+  }
+  md << "| cross-check: legacy variant vs Fortran port | **" << (beyond.empty() && not_run.empty() ? "pass" : "fail")
+     << "** | " << xrows.size() << " cases of tests/golden/cases, contract 1e-9 relative | "
+     << (beyond.empty() ? "none (largest " + (worst_all < 1e-12 ? std::string("< 1e-12") : fm("%.1e", worst_all)) + ")"
+                        : std::to_string(beyond.size()) + " cases beyond the contract (section 4)")
+     << " | - |\n"
+     << kGlanceEnd << "\n\n";
 
   // ---------------- summary
   md << "## 1. Summary: how far each engine is from each data set\n\n"
@@ -975,8 +1132,6 @@ std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
         "The case matrix of `tests/crosscheck` (copied to `tests/golden/cases/`), each case run by the modern "
         "legacy variant and by the port through the namelist `io::write_namelist` writes. Contract: 1e-9 relative.\n\n"
         "| coefficient | max relative difference over " << xrows.size() << " cases | worst case |\n|---|---|---|\n";
-  bool xok = true;
-  for (const auto& r : xrows) xok = xok && r.ok;
   for (const auto& k : kCoeffs) {
     double w = 0.0;
     std::string wn = "-";
@@ -988,9 +1143,16 @@ std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
     md << "| " << k << " | " << (w < 1e-12 ? std::string("< 1e-12") : fm("%.1e", w))  // round-off: one bin
        << " | " << (w < 1e-12 ? std::string("-") : wn) << " |\n";
   }
-  md << "\nAll cases ran in both engines: " << (xok ? "yes" : "NO") << ". Differences are round-off (LU "
-        "factorisation and summation order); they are shown as bounds (< 1e-12) so that the report does not "
-        "depend on the machine's last bits.\n\n";
+  if (beyond.empty() && not_run.empty())
+    md << "\n**Verdict: PASS** - all " << xrows.size() << " cases ran in both engines and agree within the 1e-9 "
+       << "contract (largest " << (worst_all < 1e-12 ? std::string("< 1e-12") : fm("%.1e", worst_all))
+       << "). Differences below 1e-12 are round-off (LU factorisation and summation order) and are shown as that "
+          "bound, so that the report does not depend on the machine's last bits.\n\n";
+  else
+    md << "\n**Verdict: FAIL** - " << beyond.size() << " of " << xrows.size()
+       << " cases differ beyond the 1e-9 contract" << (beyond.empty() ? "" : ": " + join_names(beyond))
+       << (not_run.empty() ? std::string() : "; not run in both engines: " + join_names(not_run))
+       << ". `ctest --test-dir build -L crosscheck` names the coefficient of each.\n\n";
 
   // ---------------- claims
   std::map<std::string, int> counts;
@@ -1146,7 +1308,7 @@ std::map<std::string, std::string> generate_report(const ReportOptions& opt) {
       }
     }
   }
-  files["accuracy.md"] = md.str();
+  files["accuracy.md"] = readable_markdown(md.str());
   return files;
 }
 

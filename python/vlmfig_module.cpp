@@ -381,6 +381,7 @@ py::dict run(const py::object& case_obj, const std::optional<std::string>& varia
   (void)vlmfig::io::write_json(r);
   vlmfig::io::ResultMeta meta;
   meta.title = c.title;  // as the CLI's JSON (the fingerprint is run provenance, left out)
+  meta.model = vlmfig::io::model_json(c.model);  // every [model] switch it ran with, as the CLI records
   py::dict out = from_json(vlmfig::io::to_json(r, meta));
   out["arrays"] = result_arrays(r, c.flaps.size());
   return out;

@@ -98,8 +98,8 @@ run_checked(${CMAKE_COMMAND} --build ${hdrcheck}/build)
 #    build tree's CLI and the installed CLI. All run the same library code
 #    (read_case_file, analyze, write_json), so the JSON text must be equal
 #    byte for byte (no tolerance) once the CLI's own header key is removed:
-#    case_fingerprint, a hash of the case file's bytes, and the case's
-#    title, both of which the CLI adds.
+#    case_fingerprint, a hash of the case file's bytes, the case's title and
+#    the [model] switches it ran with ("model"), all of which the CLI adds.
 foreach(example free_air_sweep.toml flap_derivatives.toml)
   set(case ${SOURCE_DIR}/examples/${example})
   execute_process(COMMAND ${consumer}/vlmfig_consumer ${case} RESULT_VARIABLE rc OUTPUT_VARIABLE via_lib
@@ -115,6 +115,7 @@ foreach(example free_air_sweep.toml flap_derivatives.toml)
     endif()
     string(REGEX REPLACE "\n  \"case_fingerprint\": \"[^\"]*\"," "" via_cli "${via_cli}")
     string(REGEX REPLACE "\n  \"title\": \"[^\"]*\"," "" via_cli "${via_cli}")
+    string(REGEX REPLACE "\n  \"model\": {[^}]*}," "" via_cli "${via_cli}")
     if(NOT via_lib STREQUAL via_cli)
       fail("vlmfig_consumer and ${cli} differ on ${example}")
     endif()

@@ -85,22 +85,20 @@ detail=()
 [ "${VLMFIG_REGRESS_DETAIL:-0}" = 1 ] && detail=(--detail)
 # case_fingerprint hashes the program version too: provenance, not a result.
 "$cli" diff "$dir" "$new" --rtol "$rtol" --atol 1e-12 --ignore case_fingerprint "${detail[@]}" || status=$?
-# Flapping studies: byte for byte.
-for f in "$dir"/*.flapping.out "$new"/*.flapping.out; do
-  [ -e "$f" ] || continue
-  n="$(basename "$f")"
-  [ -e "$dir/$n" ] && [ -e "$new/$n" ] || { echo "$n: on one side only"; status=1; continue; }
-  [ "$f" = "$new/$n" ] && continue
-  cmp -s "$dir/$n" "$new/$n" || { echo "$n: the flapping study changed:"; diff "$dir/$n" "$new/$n" | head -6; status=1; }
-done
-# Refusals are compared as text (a case refused before and computed now, or
-# the other way, shows in the diff above as a file on one side only).
-for f in "$dir"/*.refused "$new"/*.refused; do
-  [ -e "$f" ] || continue
-  n="$(basename "$f")"
-  [ -e "$dir/$n" ] && [ -e "$new/$n" ] || { echo "$n: refused on one side only"; status=1; continue; }
-  [ "$f" = "$new/$n" ] && continue
-  cmp -s "$dir/$n" "$new/$n" || { echo "$n: the refusal changed:"; diff "$dir/$n" "$new/$n" | head -5; status=1; }
-done
+# The files compared as text, byte for byte: SUFFIX and what a change is.
+compare_text() {
+  local suffix="$1" what="$2" f n
+  for f in "$dir"/*"$suffix" "$new"/*"$suffix"; do
+    [ -e "$f" ] || continue
+    n="$(basename "$f")"
+    [ -e "$dir/$n" ] && [ -e "$new/$n" ] || { echo "$n: on one side only"; status=1; continue; }
+    [ "$f" = "$new/$n" ] && continue
+    cmp -s "$dir/$n" "$new/$n" || { echo "$n: the $what changed:"; diff "$dir/$n" "$new/$n" | head -6; status=1; }
+  done
+}
+compare_text .flapping.out "flapping study"
+# A case refused before and computed now, or the other way, shows here as a
+# refusal on one side only (and above as a result on one side only).
+compare_text .refused refusal
 [ "$status" = 0 ] && echo "regress.sh: every result agrees with $dir" || echo "regress.sh: results differ from $dir (above)"
 exit "$status"

@@ -1,4 +1,4 @@
-// vlmfig plot RESULT.json [--out DIR] [--data-root DIR] [--case CASE.toml]
+// vlmfig plot RESULT.json [--out DIR] [--data-root DIR] [--case CASE.toml] [--select KEY=V,...]...
 //   SVG plots of a sweep (plot/sweep_plots.hpp, docs/views.md);
 //   exit 0 written, 1 failed, 2 bad input or unwritable --out.
 #include <iostream>
@@ -16,6 +16,7 @@ namespace {
 
 struct PlotArgs {
   std::string result_file, out = "plots", data_root, case_file;
+  std::vector<std::string> select;
 };
 
 std::pair<CLI::App*, Runner> add_plot(CLI::App& app, const Context& ctx) {
@@ -29,6 +30,9 @@ std::pair<CLI::App*, Runner> add_plot(CLI::App& app, const Context& ctx) {
                    "current directory, then from this executable)");
   plot->add_option("--case", o->case_file,
                    "the case file of the result (TOML): enables the planform-shape check of the overlays");
+  plot->add_option("--select", o->select,
+                   "plot a subset: KEY=V[,V...] with KEY alpha, h/b (value free for free air), delta (every flap) "
+                   "or delta#N (flap N); repeat to combine (e.g. --select h/b=0.1 --select delta=-5)");
   const std::filesystem::path self = ctx.self;
   return {plot, [o, self] {
             try {
@@ -39,6 +43,7 @@ std::pair<CLI::App*, Runner> add_plot(CLI::App& app, const Context& ctx) {
             }
             nlohmann::json doc;
             vlmfig::plot::PlotOptions po;
+            po.select = o->select;
             try {
               doc = vlmfig::io::read_result_file(o->result_file);
               if (!o->case_file.empty()) po.shape = vlmfig::plot::planform_shape(vlmfig::io::read_case_file(o->case_file));

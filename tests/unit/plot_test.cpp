@@ -288,7 +288,7 @@ TEST(PlotSweep, AllFourPlotsHoldTheExpectedSeries) {
   const std::vector<double> alphas{4, 8, 12, 16}, hbs{0.2, 0.4, 0.8}, deltas{0, 10};
   const json doc = synthetic_result(alphas, hbs, true, deltas, true);
   const auto set = vlmfig::plot::make_sweep_plots(doc, {});
-  ASSERT_EQ(set.files.size(), 5u);
+  ASSERT_EQ(set.files.size(), 6u);
   EXPECT_TRUE(set.skipped.empty());
   for (const auto& [name, svg] : set.files) EXPECT_EQ(xml_problem(svg), "") << name;
 
@@ -319,11 +319,12 @@ TEST(PlotSweep, AllFourPlotsHoldTheExpectedSeries) {
     EXPECT_TRUE(vlmfig::test::near_rel(m.y[i], cm_of(c, 10), kDataRel));
   }
 
-  // drag_polar: CL against CD and against CDi_trefftz, per (h/b, flap).
+  // drag_polar: CL against CD and against CDi_trefftz (two panels), per (h/b, flap).
   const auto dp = read_svg(set.files.at("drag_polar.svg"));
-  EXPECT_EQ(dp.at("CL_CD").series.size(), 16u);
+  EXPECT_EQ(dp.at("CL_CD").series.size(), 8u);
+  EXPECT_EQ(dp.at("CL_CDi_trefftz").series.size(), 8u);
   const SvgSeries& pc = dp.at("CL_CD").series.at("free_f10");
-  const SvgSeries& pt = dp.at("CL_CD").series.at("free_f10_trefftz");
+  const SvgSeries& pt = dp.at("CL_CDi_trefftz").series.at("free_f10");
   ASSERT_EQ(pc.n, 4);
   ASSERT_EQ(pt.n, 4);
   for (std::size_t i = 0; i < alphas.size(); ++i) {
@@ -332,6 +333,23 @@ TEST(PlotSweep, AllFourPlotsHoldTheExpectedSeries) {
     EXPECT_TRUE(vlmfig::test::near_rel(pc.y[i], c, kDataRel));
     EXPECT_TRUE(vlmfig::test::near_rel(pt.x[i], 0.2 * c * c, kDataRel));
   }
+
+  // lift_to_drag: CL / CD against alpha (every point here has CL > 0, CD > 0).
+  const auto ld = read_svg(set.files.at("lift_to_drag.svg"));
+  const SvgSeries& lo = ld.at("LD_alpha").series.at("free_f10");
+  ASSERT_EQ(lo.n, 4);
+  for (std::size_t i = 0; i < alphas.size(); ++i) {
+    const double c = cl_of(alphas[i], nullptr, 10);
+    EXPECT_TRUE(vlmfig::test::near_rel(lo.y[i], c / cd_of(c, 10), kDataRel));
+  }
+
+  // One channel per sweep variable: the legend names them and lists each
+  // value once (4 heights + 2 deflections, not 8 combinations).
+  const std::string& cls = set.files.at("cl_alpha.svg");
+  EXPECT_NE(cls.find(">colour: h/b; line and marker: flap deflection(s) delta<"), std::string::npos);
+  for (const char* entry : {">h/b = 0.2<", ">free air<", ">delta = 0 deg<", ">delta = 10 deg<"})
+    EXPECT_NE(cls.find(entry), std::string::npos) << entry;
+  EXPECT_EQ(cls.find(">h/b = 0.2, delta = 0 deg<"), std::string::npos);  // no combined entry
 
   // ground_effect: per (alpha, flap), relative to free air: Delta CL = 0.02/hb, Delta CM = -0.1 Delta CL.
   const auto ge = read_svg(set.files.at("ground_effect.svg"));
@@ -365,10 +383,11 @@ TEST(PlotSweep, GroundEffectFallsBackToTheLargestHeight) {
   for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(d.y[i], 0.02 / d.x[i] - 0.02 / 0.9, 1e-12);  // as above
   // One alpha per setting, no derivatives: the other plots are skipped with a reason.
   EXPECT_EQ(set.files.size(), 1u);
-  ASSERT_EQ(set.skipped.size(), 4u);
+  ASSERT_EQ(set.skipped.size(), 5u);
   EXPECT_NE(set.skipped[0].find("cl_alpha.svg: no flap/height setting has more than one alpha"), std::string::npos);
   EXPECT_NE(set.skipped[2].find("drag_polar.svg"), std::string::npos);
-  EXPECT_NE(set.skipped[3].find("control_derivatives.svg"), std::string::npos);
+  EXPECT_NE(set.skipped[3].find("lift_to_drag.svg"), std::string::npos);
+  EXPECT_NE(set.skipped[4].find("control_derivatives.svg"), std::string::npos);
 }
 
 TEST(PlotSweep, RefusesADocumentThatIsNotAResult) {
@@ -537,4 +556,42 @@ height_over_span = [0.5]
   EXPECT_EQ(xml_problem(vlmfig::io::vtp_control_points(s.lattice, s.gamma, {}, 2.0, false)), "");
   EXPECT_EQ(xml_problem(vlmfig::io::vtp_wake(s.wake, &gp, 1.0, true)), "");
   EXPECT_EQ(xml_problem(vlmfig::io::pvd_collection({{0.0, 0, "a&b.vtp"}, {1.0, 2, "c.vtp"}})), "");
+}
+
+// Legends, titles and notes stay inside the picture at any series count
+// (issue 29; the ctest plots_inside_their_picture checks every CLI figure
+// with tests/plots/check_svg.py): every text's baseline lies inside the
+// viewBox, and wrapped lines are no wider than their room.
+TEST(PlotSvg, LegendTitlesAndNotesGrowTheFigure) {
+  auto figure = [](int n) {
+    vlmfig::plot::Figure f;
+    f.title = std::string(300, 'x') + " a long title that must wrap " + std::string(40, 'y');
+    f.columns = 2;
+    for (int p = 0; p < 2; ++p) {
+      vlmfig::plot::Panel pan;
+      pan.id = "p" + std::to_string(p);
+      pan.title = "a panel title long enough to need two lines in a cell of six hundred and sixty pixels, surely";
+      for (int k = 0; k < n; ++k)
+        pan.series.push_back({"s" + std::to_string(k), "series number " + std::to_string(k) + " with a label", {0.0, 1.0},
+                              {0.0, static_cast<double>(k)}});
+      f.panels.push_back(pan);
+    }
+    for (int k = 0; k < n; ++k) f.notes.push_back("note " + std::to_string(k) + ": " + std::string(200, 'n'));
+    return vlmfig::plot::render_svg(f);
+  };
+  auto height = [](const std::string& svg) {
+    std::smatch m;
+    std::regex_search(svg, m, std::regex("viewBox=\"0 0 ([0-9.]+) ([0-9.]+)\""));
+    return std::stod(m[2]);
+  };
+  const std::string small = figure(2), big = figure(40);
+  EXPECT_GT(height(big), height(small) + 40 * 13.0);  // the notes alone add a line each
+  const double H = height(big);
+  const std::regex text_y("<text[^>]* y=\"([0-9.]+)\"");
+  int texts = 0;
+  for (std::sregex_iterator it(big.begin(), big.end(), text_y), end; it != end; ++it, ++texts)
+    EXPECT_LE(std::stod((*it)[1]), H) << (*it)[0];
+  EXPECT_GT(texts, 120);  // 80 legend entries, 40 notes and more
+  for (const std::string& line : vlmfig::plot::wrap_text(std::string(50, 'w') + " and more words here", 200, 10))
+    EXPECT_LE(vlmfig::plot::text_width(line, 10), 200.0) << line;
 }

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <sstream>
 #include <stdexcept>
 
 #include "vlmfig/io/files.hpp"
@@ -226,6 +228,123 @@ std::vector<Series> experiment_overlay(const json& doc, const std::vector<Pt>& p
   return out;
 }
 
+
+// --select: keeps the points every selection admits.
+std::vector<Pt> select_points(std::vector<Pt> pts, const std::vector<std::string>& selections) {
+  for (const std::string& sel : selections) {
+    const std::size_t eq = sel.find('=');
+    auto bad = [&](const std::string& why) {
+      return std::invalid_argument("--select \"" + sel + "\": " + why +
+                                   " (KEY=V[,V...] with KEY alpha, h/b, hb, delta or delta#N; h/b value free for free air)");
+    };
+    if (eq == std::string::npos || eq == 0 || eq + 1 == sel.size()) throw bad("not KEY=VALUES");
+    const std::string key = sel.substr(0, eq);
+    std::optional<std::size_t> flap;
+    bool any_flap = false;
+    if (key == "delta") {
+      any_flap = true;
+    } else if (key.rfind("delta#", 0) == 0) {
+      try {
+        std::size_t used = 0;
+        const unsigned long n = std::stoul(key.substr(6), &used);
+        if (used != key.size() - 6) throw bad("flap number " + key.substr(6) + " is not a whole number");
+        flap = n;
+      } catch (const std::logic_error&) {
+        throw bad("flap number " + key.substr(6) + " is not a whole number");
+      }
+    } else if (key != "alpha" && key != "h/b" && key != "hb") {
+      throw bad("unknown key " + key);
+    }
+    const bool height = key == "h/b" || key == "hb";
+    std::vector<std::optional<double>> values;  // nullopt: free air
+    std::istringstream in(sel.substr(eq + 1));
+    std::string v;
+    while (std::getline(in, v, ',')) {
+      if (height && v == "free") {
+        values.push_back(std::nullopt);
+        continue;
+      }
+      char* end = nullptr;
+      const double d = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || !std::isfinite(d)) throw bad("value \"" + v + "\" is not a number");
+      values.push_back(d);
+    }
+    // Typed values are compared to the result's to a relative 1e-9 (a
+    // value written with %.17g and retyped with fewer digits).
+    auto same = [](double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b)); };
+    auto admits = [&](const Pt& p) {
+      for (const auto& want : values) {
+        if (height) {
+          if (!want ? !p.hb : (p.hb && same(*p.hb, *want))) return true;
+        } else if (key == "alpha") {
+          if (same(p.alpha, *want)) return true;
+        } else if (any_flap) {
+          if (!p.flaps.empty() && std::all_of(p.flaps.begin(), p.flaps.end(), [&](double d) { return same(d, *want); }))
+            return true;
+        } else if (*flap < p.flaps.size() && same(p.flaps[*flap], *want)) {
+          return true;
+        }
+      }
+      return false;
+    };
+    if (flap && std::none_of(pts.begin(), pts.end(), [&](const Pt& p) { return *flap < p.flaps.size(); }))
+      throw bad("the result has no flap #" + std::to_string(*flap));
+    std::erase_if(pts, [&](const Pt& p) { return !admits(p); });
+    if (pts.empty()) throw bad("no point of the result is left");
+  }
+  return pts;
+}
+
+// One visual channel per sweep variable. Series k of the panel (k < n) has
+// the value a[k] of the first variable (named a_name) and b[k] of the second;
+// values are told apart by their label text, in order of first appearance.
+// Both vary: colour for the first, line pattern and marker for the second,
+// and the legend lists the values of each (series out of the legend).
+// One varies: colour for it, one legend entry per series. The legend title
+// names the channels. Series from n on (measured data) keep their own look.
+void factor_legend(Panel& p, std::size_t n, const std::vector<std::string>& a, const std::string& a_name,
+                   const std::vector<std::string>& b, const std::string& b_name) {
+  auto distinct = [](const std::vector<std::string>& v) {
+    std::vector<std::string> d;
+    for (const std::string& x : v)
+      if (std::find(d.begin(), d.end(), x) == d.end()) d.push_back(x);
+    return d;
+  };
+  const std::vector<std::string> da = distinct(a), db = distinct(b);
+  auto index = [](const std::vector<std::string>& d, const std::string& x) {
+    return static_cast<int>(std::find(d.begin(), d.end(), x) - d.begin());
+  };
+  const bool va = da.size() > 1, vb = db.size() > 1;
+  if (va && vb) {
+    p.legend_title = "colour: " + a_name + "; line and marker: " + b_name;
+    for (std::size_t i = 0; i < da.size(); ++i) p.legend.push_back({da[i], static_cast<int>(i), 0, -1});
+    for (std::size_t j = 0; j < db.size(); ++j) p.legend.push_back({db[j], -1, static_cast<int>(j), static_cast<int>(j)});
+    for (std::size_t k = 0; k < n; ++k) {
+      p.series[k].color = index(da, a[k]);
+      p.series[k].dash = p.series[k].marker = index(db, b[k]);
+      p.series[k].in_legend = false;
+    }
+    if (static_cast<int>(da.size()) > palette_size())
+      p.legend_title += " (colours repeat after " + std::to_string(palette_size()) + " values)";
+  } else if (va || vb) {
+    p.legend_title = "colour: " + (va ? a_name : b_name);
+    for (std::size_t k = 0; k < n; ++k) p.series[k].color = va ? index(da, a[k]) : index(db, b[k]);
+  }
+}
+
+std::string hb_label(const std::optional<double>& hb) { return hb ? "h/b = " + g(*hb) : std::string("free air"); }
+constexpr const char* kFlapName = "flap deflection(s) delta";
+
+// The h/b and flap labels of the settings, in order, for factor_legend.
+void factor_settings(Panel& p, const std::vector<std::pair<SettingKey, std::vector<std::size_t>>>& settings) {
+  std::vector<std::string> a, b;
+  for (const auto& [key, idx] : settings) {
+    a.push_back(hb_label(key.hb));
+    b.push_back(flaps_label(key.flaps));
+  }
+  factor_legend(p, settings.size(), a, "h/b", b, kFlapName);
+}
+
 std::string title_of(const PlotOptions& opt, const std::string& what) {
   return opt.title.empty() ? what : opt.title + ": " + what;
 }
@@ -247,10 +366,11 @@ PlanformShape planform_shape(const Case& c) {
 }
 
 PlotSet make_sweep_plots(const json& doc, const PlotOptions& opt) {
-  const std::vector<Pt> pts = read_points(doc);
+  const std::vector<Pt> pts = select_points(read_points(doc), opt.select);
   PlotSet set;
   if (pts.empty()) {
-    for (const char* f : {"cl_alpha.svg", "cm_cl.svg", "ground_effect.svg", "control_derivatives.svg"})
+    for (const char* f : {"cl_alpha.svg", "cm_cl.svg", "drag_polar.svg", "lift_to_drag.svg", "ground_effect.svg",
+                          "control_derivatives.svg"})
       set.skipped.push_back(std::string(f) + ": the result has no points");
     return set;
   }
@@ -292,6 +412,7 @@ PlotSet make_sweep_plots(const json& doc, const PlotOptions& opt) {
         }
         p.series.push_back(std::move(s));
       }
+      factor_settings(p, settings);
       if (std::string(q.id) == "CL")
         for (Series& s : experiment_overlay(doc, pts, opt, set.notes)) p.series.push_back(std::move(s));
       f.panels.push_back(std::move(p));
@@ -320,6 +441,7 @@ PlotSet make_sweep_plots(const json& doc, const PlotOptions& opt) {
       }
       p.series.push_back(std::move(s));
     }
+    factor_settings(p, settings);
     m.panels.push_back(std::move(p));
     if (doc.contains("reference") && doc.at("reference").is_object()) {
       const json& r = doc.at("reference");
@@ -336,38 +458,80 @@ PlotSet make_sweep_plots(const json& doc, const PlotOptions& opt) {
     if (have_drag) {
       Figure d;
       d.title = title_of(opt, "drag polar");
-      Panel pd;
-      pd.id = "CL_CD";
-      pd.title = "CL vs CD (solid) and CL vs CDi_trefftz (dashed)";
-      pd.x_label = "CD";
-      pd.y_label = "CL";
-      for (const auto& [key, idx] : settings) {
-        Series s, t;
-        s.id = setting_id(key);
-        s.label = setting_label(key) + ", CD";
-        t.id = setting_id(key) + "_trefftz";
-        t.label = setting_label(key) + ", CDi_trefftz";
-        t.dashed = true;
-        for (std::size_t i : sorted_by_alpha(idx)) {
-          s.x.push_back(*pts[i].CD);
-          s.y.push_back(pts[i].CL);
-          t.x.push_back(*pts[i].CDi_trefftz);
-          t.y.push_back(pts[i].CL);
+      d.columns = 2;
+      struct DragQ {
+        const char* id;
+        const char* title;
+        std::optional<double> Pt::*field;
+      };
+      const DragQ dq[] = {{"CL_CD", "CL vs CD (the result's edge model)", &Pt::CD},
+                          {"CL_CDi_trefftz", "CL vs CDi_trefftz (attached flow)", &Pt::CDi_trefftz}};
+      for (const DragQ& q : dq) {
+        Panel pd;
+        pd.id = q.id;
+        pd.title = q.title;
+        pd.x_label = std::string(q.id).substr(3);
+        pd.y_label = "CL";
+        for (const auto& [key, idx] : settings) {
+          Series s;
+          s.id = setting_id(key);
+          s.label = setting_label(key);
+          for (std::size_t i : sorted_by_alpha(idx)) {
+            s.x.push_back(*(pts[i].*(q.field)));
+            s.y.push_back(pts[i].CL);
+          }
+          pd.series.push_back(std::move(s));
         }
-        pd.series.push_back(std::move(s));
-        pd.series.push_back(std::move(t));
+        factor_settings(pd, settings);
+        d.panels.push_back(std::move(pd));
       }
-      d.panels.push_back(std::move(pd));
       d.notes.push_back("CD = C_N sin a - C_T cos a of the forces in CL (a sharp edge's suction turned into vortex "
-                        "lift normal to the plate; a round edge's kept as thrust), points in order of alpha");
+                        "lift normal to the plate; a round edge's kept as thrust); CDi_trefftz: the Trefftz-plane "
+                        "induced drag of the attached flow; points in order of alpha");
       set.files["drag_polar.svg"] = render_svg(d);
+
+      // lift_to_drag.svg: L/D = CL/CD against alpha and against CL, at the
+      // points with CL > 0 and CD > 0 (elsewhere L/D is no figure of merit).
+      Figure ld;
+      ld.title = title_of(opt, "lift-to-drag ratio");
+      ld.columns = 2;
+      std::size_t dropped = 0;
+      for (int which = 0; which < 2; ++which) {
+        Panel pl;
+        pl.id = which == 0 ? "LD_alpha" : "LD_CL";
+        pl.title = which == 0 ? "L/D = CL/CD vs alpha" : "L/D = CL/CD vs CL";
+        pl.x_label = which == 0 ? "alpha (deg)" : "CL";
+        pl.y_label = "L/D";
+        for (const auto& [key, idx] : settings) {
+          Series s;
+          s.id = setting_id(key);
+          s.label = setting_label(key);
+          for (std::size_t i : sorted_by_alpha(idx)) {
+            if (!(pts[i].CL > 0.0 && *pts[i].CD > 0.0)) {
+              if (which == 0) ++dropped;
+              continue;
+            }
+            s.x.push_back(which == 0 ? pts[i].alpha : pts[i].CL);
+            s.y.push_back(pts[i].CL / *pts[i].CD);
+          }
+          pl.series.push_back(std::move(s));
+        }
+        factor_settings(pl, settings);
+        ld.panels.push_back(std::move(pl));
+      }
+      ld.notes.push_back("CD as in drag_polar.svg (inviscid: no skin friction, so L/D is an upper bound)" +
+                         (dropped ? "; " + std::to_string(dropped) + " point(s) with CL <= 0 or CD <= 0 left out"
+                                  : std::string()));
+      set.files["lift_to_drag.svg"] = render_svg(ld);
     } else {
       set.skipped.push_back("drag_polar.svg: the result has no CD (written before issue 23, or a lifting line)");
+      set.skipped.push_back("lift_to_drag.svg: the result has no CD (written before issue 23, or a lifting line)");
     }
   } else {
     set.skipped.push_back("cl_alpha.svg: no flap/height setting has more than one alpha");
     set.skipped.push_back("cm_cl.svg: no flap/height setting has more than one alpha");
     set.skipped.push_back("drag_polar.svg: no flap/height setting has more than one alpha");
+    set.skipped.push_back("lift_to_drag.svg: no flap/height setting has more than one alpha");
   }
 
   // ground_effect.svg
@@ -385,6 +549,7 @@ PlotSet make_sweep_plots(const json& doc, const PlotOptions& opt) {
     pm.title = "Delta CM = CM(h/b) - CM(reference)";
     pm.x_label = "h/b";
     pm.y_label = "Delta CM";
+    std::vector<std::string> ge_alpha, ge_flaps, ge_refs;
     for (const auto& [key, idx] : by_alpha) {
       std::optional<std::size_t> ref;
       std::vector<std::size_t> ground;
@@ -414,14 +579,19 @@ PlotSet make_sweep_plots(const json& doc, const PlotOptions& opt) {
       }
       pl.series.push_back(std::move(sl));
       pm.series.push_back(std::move(sm));
+      ge_alpha.push_back("alpha = " + g(key.alpha) + " deg");
+      ge_flaps.push_back(flaps_label(key.flaps));
+      if (std::find(ge_refs.begin(), ge_refs.end(), ref_text) == ge_refs.end()) ge_refs.push_back(ref_text);
     }
+    for (Panel* q : {&pl, &pm}) factor_legend(*q, q->series.size(), ge_alpha, "alpha", ge_flaps, kFlapName);
     if (pl.series.empty()) {
       set.skipped.push_back(
           "ground_effect.svg: no alpha/flap setting has an in-ground point and a reference (free air or a larger h/b)");
     } else {
       f.panels.push_back(std::move(pl));
       f.panels.push_back(std::move(pm));
-      f.notes.push_back("reference: the free-air point of the same alpha and flaps, else the largest h/b of the sweep");
+      f.notes.push_back("reference: the free-air point of the same alpha and flaps, else the largest h/b of the sweep" +
+                        std::string(ge_refs.size() == 1 ? " (here " + ge_refs.front() + " for every curve)" : ""));
       set.files["ground_effect.svg"] = render_svg(f);
     }
   }
@@ -444,32 +614,35 @@ PlotSet make_sweep_plots(const json& doc, const PlotOptions& opt) {
       Figure f;
       f.title = title_of(opt, "control derivatives vs height");
       f.columns = 2;
-      Panel pl, pm;
-      pl.id = "dCL_ddelta";
-      pl.title = "dCL/ddelta (per deg)";
-      pl.x_label = "h/b";
-      pl.y_label = "dCL/ddelta (1/deg)";
-      pm.id = "dCM_ddelta";
-      pm.title = "dCM/ddelta (per deg)";
-      pm.x_label = "h/b";
-      pm.y_label = "dCM/ddelta (1/deg)";
       std::vector<std::string> free_notes;
-      for (std::size_t fl = 0; fl < nflaps; ++fl)
+      for (std::size_t fl = 0; fl < nflaps; ++fl) {
+        const std::string which = nflaps > 1 ? " of flap #" + std::to_string(fl) : std::string();
+        Panel pl, pm;
+        pl.id = nflaps > 1 ? "dCL_ddelta_flap" + std::to_string(fl) : std::string("dCL_ddelta");
+        pl.title = "dCL/ddelta" + which + " (per deg)";
+        pl.x_label = "h/b";
+        pl.y_label = "dCL/ddelta (1/deg)";
+        pm.id = nflaps > 1 ? "dCM_ddelta_flap" + std::to_string(fl) : std::string("dCM_ddelta");
+        pm.title = "dCM/ddelta" + which + " (per deg)";
+        pm.x_label = "h/b";
+        pm.y_label = "dCM/ddelta (1/deg)";
+        std::vector<std::string> cd_alpha, cd_flaps;
         for (const auto& [key, idx] : by_alpha) {
           std::vector<std::size_t> ground;
+          const std::string setting = "flap #" + std::to_string(fl) + ", alpha = " + g(key.alpha) + " deg" +
+                                      (key.flaps.empty() ? "" : ", " + flaps_label(key.flaps));
           for (std::size_t i : idx) {
             if (pts[i].dCL_ddelta.size() <= fl) continue;
             if (pts[i].hb) ground.push_back(i);
             else
-              free_notes.push_back("flap #" + std::to_string(fl) + ", alpha = " + g(key.alpha) + " deg, free air: dCL/ddelta = " +
-                                   g(pts[i].dCL_ddelta[fl]) + ", dCM/ddelta = " + g(pts[i].dCM_ddelta[fl]) + " per deg");
+              free_notes.push_back("free air, " + setting + ": dCL/ddelta = " + g(pts[i].dCL_ddelta[fl]) +
+                                   ", dCM/ddelta = " + g(pts[i].dCM_ddelta[fl]) + " per deg");
           }
           if (ground.empty()) continue;
           std::stable_sort(ground.begin(), ground.end(), [&](std::size_t a, std::size_t b) { return *pts[a].hb < *pts[b].hb; });
           Series sl, sm;
           sl.id = sm.id = "flap" + std::to_string(fl) + "_a" + id_num(key.alpha) + flaps_id(key.flaps);
-          sl.label = sm.label = "flap #" + std::to_string(fl) + ", alpha = " + g(key.alpha) + " deg" +
-                                (key.flaps.empty() ? "" : ", " + flaps_label(key.flaps));
+          sl.label = sm.label = setting;
           for (std::size_t i : ground) {
             sl.x.push_back(*pts[i].hb);
             sl.y.push_back(pts[i].dCL_ddelta[fl]);
@@ -478,9 +651,14 @@ PlotSet make_sweep_plots(const json& doc, const PlotOptions& opt) {
           }
           pl.series.push_back(std::move(sl));
           pm.series.push_back(std::move(sm));
+          cd_alpha.push_back("alpha = " + g(key.alpha) + " deg");
+          cd_flaps.push_back(flaps_label(key.flaps));
         }
-      f.panels.push_back(std::move(pl));
-      f.panels.push_back(std::move(pm));
+        if (pl.series.empty()) continue;
+        for (Panel* q : {&pl, &pm}) factor_legend(*q, q->series.size(), cd_alpha, "alpha", cd_flaps, kFlapName);
+        f.panels.push_back(std::move(pl));
+        f.panels.push_back(std::move(pm));
+      }
       f.notes.push_back("central differences of the result ([derivatives] flap_step_deg); flap #n = [[flaps]] entry n");
       for (const std::string& n : free_notes) f.notes.push_back(n);
       set.files["control_derivatives.svg"] = render_svg(f);

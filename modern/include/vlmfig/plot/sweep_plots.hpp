@@ -7,13 +7,17 @@
 //                           series per (h/b, flap setting); measured CL of a
 //                           matching experimental data set as markers
 //   cm_cl.svg               CM vs CL, same series
-//   drag_polar.svg          CL vs CD and vs CDi_trefftz, same series
+//   drag_polar.svg          CL vs CD and CL vs CDi_trefftz (two panels), same series
 //   ground_effect.svg       Delta CL and Delta CM vs h/b, one series per
 //                           (alpha, flap setting), relative to the free-air
 //                           point of that alpha and setting, else to its
 //                           largest h/b
+//   lift_to_drag.svg        L/D = CL/CD vs alpha and vs CL (CL > 0, CD > 0)
 //   control_derivatives.svg dCL/ddelta and dCM/ddelta (per deg) vs h/b, one
 //                           series per (flap, alpha, flap setting)
+// One visual channel per sweep variable: colour for h/b (alpha in the
+// height plots), line pattern and marker for the flap setting; the legend
+// title says which.
 // Coefficients as in the result (planform area, CM about reference.moment_x
 // on reference.chord, positive nose-up).
 //
@@ -59,6 +63,12 @@ struct PlotOptions {
   std::filesystem::path data_root;
   std::optional<PlanformShape> shape;  // from the case, when known
   std::string title;                   // prefix of the figure titles (e.g. the case file name)
+  // Subsets (`vlmfig plot --select`): "KEY=V[,V...]", every selection must
+  // hold. KEY alpha (deg), h/b (or hb; value "free" for free air), delta
+  // (every flap's deflection, deg) or delta#N (flap N's). A malformed
+  // selection, or one that leaves no point, throws std::invalid_argument
+  // naming it.
+  std::vector<std::string> select;
 };
 
 struct PlotSet {

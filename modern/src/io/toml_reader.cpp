@@ -2,11 +2,14 @@
 #include "vlmfig/io/toml_reader.hpp"
 
 #include "vlmfig/lifting_line.hpp"
+#include "vlmfig/planform.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
+#include <optional>
 #include <cerrno>
 #include <cstring>
 #include <cstdio>
@@ -385,10 +388,33 @@ void read_section(const toml::table& t, SectionOptions& sec, std::string_view so
   }
 }
 
-Flap read_flap(const toml::table& t, const std::string& s) {
-  check_keys(t, s, {"edge", "hinge", "deflection_deg"});
+// A flap given by the chord fraction of its hinge instead of its hinge
+// points (flaps[i].chord_fraction, span or span_fraction): converted to the
+// hinge by flap_hinges_from_chord_fraction once the planform is known.
+struct FlapChordSpec {
+  std::size_t index = 0;
+  double fraction = 0.0;
+  std::optional<std::array<double, 2>> span, span_fraction;
+};
+
+std::string num(double v) {  // a number as the error message's value
+  char b[40];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
+
+std::array<double, 2> get_pair(const toml::node& v, const std::string& key) {
+  const std::vector<double> p = get_numbers(v, key);
+  if (p.size() != 2) wrong_type(v, key, "a pair [from, to]");
+  return {p[0], p[1]};
+}
+
+Flap read_flap(const toml::table& t, const std::string& s, std::optional<FlapChordSpec>& spec) {
+  check_keys(t, s, {"edge", "hinge", "chord_fraction", "span", "span_fraction", "deflection_deg"});
   Flap f;
   bool have_hinge = false;
+  std::optional<double> fraction;
+  std::optional<std::array<double, 2>> span, span_fraction;
   for (auto&& [k, v] : t) {
     const std::string key = join(s, k.str());
     if (k == "edge") {
@@ -406,13 +432,91 @@ Flap read_flap(const toml::table& t, const std::string& s) {
           f.hinge[i][j] = get_number(*pt->get(j), key + "[" + std::to_string(i) + "][" + std::to_string(j) + "]");
       }
       have_hinge = true;
+    } else if (k == "chord_fraction") {
+      fraction = get_number(v, key);
+      if (!(*fraction > 0.0 && *fraction < 1.0))
+        throw CaseError(ValidationIssue{key, "must lie strictly between 0 and 1 (the hinge's distance behind the "
+                                             "leading edge as a fraction of the local chord)",
+                                        num(*fraction)});
+    } else if (k == "span") {
+      span = get_pair(v, key);
+    } else if (k == "span_fraction") {
+      span_fraction = get_pair(v, key);
     } else if (k == "deflection_deg") f.deflection_deg = get_numbers(v, key);
   }
-  if (!have_hinge)
-    throw CaseError(join(s, "hinge"), "is required (missing): every [[flaps]] needs its hinge line [[x1, y1], [x2, y2]]");
+  if (have_hinge && fraction)
+    throw CaseError(ValidationIssue{join(s, "chord_fraction"),
+                                    "cannot be given together with " + join(s, "hinge") +
+                                        ": give the hinge points or the hinge's chord fraction, not both",
+                                    num(*fraction)});
+  if (!fraction && (span || span_fraction))
+    throw CaseError(join(s, span ? "span" : "span_fraction"),
+                    "needs " + join(s, "chord_fraction") + " (with hinge, the hinge points give the span)");
+  if (span && span_fraction)
+    throw CaseError(join(s, "span_fraction"), "cannot be given together with " + join(s, "span") + ": give one");
+  if (!have_hinge && !fraction)
+    throw CaseError(join(s, "hinge"), "is required (missing): every [[flaps]] needs its hinge line [[x1, y1], [x2, y2]] "
+                                      "or its chord_fraction (with an optional span or span_fraction)");
+  if (fraction) spec = FlapChordSpec{0, *fraction, span, span_fraction};
   return f;
 }
 
+// Hinge points of the flaps given by chord fraction: at each end y of the
+// span, x = x_LE(y) + fraction * c(y) on the true planform edges (case
+// units). Between the ends the hinge is the straight line a [[flaps]] hinge
+// always is: at the same fraction everywhere when both edges are straight
+// over the span (refused across a crank, where they are not); on an
+// elliptic wing the fraction holds at the two ends only (docs/case-format.md).
+void flap_hinges_from_chord_fraction(Case& c, const std::vector<FlapChordSpec>& specs) {
+  if (specs.empty()) return;
+  Case planform_only = c;  // the planform must be valid before its edges are read
+  planform_only.flaps.clear();
+  for (const ValidationIssue& issue : validate(planform_only))
+    if (issue.key.rfind("planform", 0) == 0) throw CaseError(issue);
+  const PlanformGeometry g = make_planform(c.planform, c.model);
+  const double cr = c.planform.root_chord, semi = g.semi_span * cr;
+  for (const FlapChordSpec& sp : specs) {
+    const std::string key = "flaps[" + std::to_string(sp.index) + "]";
+    std::array<double, 2> y{0.0, semi};
+    std::string span_key = key + ".chord_fraction";
+    if (sp.span) {
+      y = *sp.span, span_key = key + ".span";
+    } else if (sp.span_fraction) {
+      span_key = key + ".span_fraction";
+      const auto& e = *sp.span_fraction;
+      if (!(e[0] >= 0.0 && e[0] < e[1] && e[1] <= 1.0))
+        throw CaseError(ValidationIssue{span_key, "must be [eta1, eta2] with 0 <= eta1 < eta2 <= 1 (fractions of the "
+                                                  "semi-span)",
+                                        "[" + num(e[0]) + ", " + num(e[1]) + "]"});
+      y = {e[0] * semi, e[1] * semi};
+    }
+    // 1e-9 root chords: a span typed as the semi-span to 9 digits is the tip.
+    const double tol = 1e-9 * cr;
+    if (!(y[0] >= 0.0 && y[0] < y[1] && y[1] <= semi + tol))
+      throw CaseError(ValidationIssue{span_key,
+                                      "must be [y1, y2] with 0 <= y1 < y2 <= b/2 = " + num(semi) + " (case units)",
+                                      "[" + num(y[0]) + ", " + num(y[1]) + "]"});
+    y[1] = std::min(y[1], semi);
+    std::vector<double> cranks;
+    if (g.shape == PlanformKind::delta) {
+      for (double yc : g.le_crank_y) cranks.push_back(yc * cr);
+      for (double yc : g.te_crank_y) cranks.push_back(yc * cr);
+    }
+    for (double yc : cranks)
+      if (yc > y[0] + tol && yc < y[1] - tol)
+        throw CaseError(ValidationIssue{span_key,
+                                        "spans the planform crank at y = " + num(yc) +
+                                            ": a hinge is one straight line, at a constant chord fraction only "
+                                            "where both edges are straight; split the flap there (two [[flaps]])",
+                                        "[" + num(y[0]) + ", " + num(y[1]) + "]"});
+    Flap& f = c.flaps[sp.index];
+    for (std::size_t k = 0; k < 2; ++k) {
+      const double yr = y[k] / cr;  // root chords
+      const double xle = g.true_x_leading_edge(yr), xte = 1.0 + g.trailing_edge_extra(yr);
+      f.hinge[k] = {(xle + sp.fraction * (xte - xle)) * cr, y[k]};
+    }
+  }
+}
 
 // toml++ 3.3.0 (Debian 12) reaches __builtin_unreachable in
 // is_non_ascii_horizontal_whitespace() for code points U+00A1..U+0499,
@@ -563,7 +667,7 @@ void duplicate_key_check(std::string_view text, const toml::parse_error& e) {
 
 }  // namespace
 
-Case parse_case(std::string_view text, std::string_view source_name) {
+Case parse_case(std::string_view text, std::string_view source_name, std::optional<Method> method) {
   // A UTF-8 byte-order mark (as some editors write) is not part of the text.
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   toml::table root;
@@ -595,6 +699,7 @@ Case parse_case(std::string_view text, std::string_view source_name) {
     read_model(get_table(*n, "model"), c.model);
     read_method(get_table(*n, "model"), c);
   }
+  if (method) c.method = *method;
   if (const toml::node* n = root.get("section")) read_section(get_table(*n, "section"), c.section, source_name);
   // The lifting line's own default resolution when [lattice] spanwise is not given.
   if (c.method == Method::lifting_line) {
@@ -605,10 +710,17 @@ Case parse_case(std::string_view text, std::string_view source_name) {
   if (const toml::node* n = root.get("flaps")) {
     const toml::array* a = n->as_array();
     if (!a) wrong_type(*n, "flaps", "an array of tables ([[flaps]])");
+    std::vector<FlapChordSpec> by_fraction;
     for (std::size_t i = 0; i < a->size(); ++i) {
       const std::string key = "flaps[" + std::to_string(i) + "]";
-      c.flaps.push_back(read_flap(get_table(*a->get(i), key), key));
+      std::optional<FlapChordSpec> spec;
+      c.flaps.push_back(read_flap(get_table(*a->get(i), key), key, spec));
+      if (spec) {
+        spec->index = i;
+        by_fraction.push_back(*spec);
+      }
     }
+    flap_hinges_from_chord_fraction(c, by_fraction);
   }
   check_case(c);
   return c;
@@ -647,9 +759,9 @@ std::string read_case_bytes(const std::filesystem::path& path) {
   return text;
 }
 
-Case read_case_file(const std::filesystem::path& path, std::string* bytes) {
+Case read_case_file(const std::filesystem::path& path, std::string* bytes, std::optional<Method> method) {
   std::string text = read_case_bytes(path);
-  Case c = parse_case(text, path.string());
+  Case c = parse_case(text, path.string(), method);
   if (bytes) *bytes = std::move(text);
   return c;
 }

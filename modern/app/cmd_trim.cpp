@@ -1,11 +1,14 @@
 // vlmfig trim CASE.toml --cl TARGET [--height-over-span H...] [--flap INDEX|trailing|leading]
 //                       [--format json|csv|table] [-o FILE] [--svg FILE] [--variant legacy|reference]
+//                       [--quiet] [--progress]
 //
 // Exit codes: 0 trimmed at every height; 2 bad input, unwritable output, or a
 // refusal (the flap cannot trim within its travel, alpha would leave the
 // range, or the wing would touch the ground); 1 numerical failure (no
 // convergence). No output file is written unless every height trims.
 #include <cmath>
+#include <chrono>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -20,7 +23,8 @@ namespace vlmfig::cli {
 namespace {
 
 struct TrimOptions {
-  std::string case_file, format = "json", output, svg, variant, flap;
+  std::string case_file, svg, variant, flap;
+  CommonOptions common;
   double cl = 0.0;
   double max_deflection = 60.0;
   std::vector<std::string> heights;
@@ -61,10 +65,7 @@ std::pair<CLI::App*, Runner> add_trim(CLI::App& app, const Context&) {
   cmd->add_option("--max-deflection", o->max_deflection, "flap travel, deg (|delta| <= this)")
       ->check(CLI::Range(0.1, 89.0))
       ->capture_default_str();
-  cmd->add_option("--format", o->format, "output format")
-      ->check(CLI::IsMember({"json", "csv", "table"}))
-      ->capture_default_str();
-  cmd->add_option("-o,--output", o->output, "output file (default: stdout); written atomically");
+  add_common_options(cmd, o->common, {"json", "csv", "table"}, true);
   cmd->add_option("--svg", o->svg, "also write the trim schedule (alpha, delta vs h/b) as SVG to this file");
   add_variant_option(cmd, o->variant);
   return {cmd, [o] {
@@ -85,13 +86,32 @@ std::pair<CLI::App*, Runner> add_trim(CLI::App& app, const Context&) {
                   req.heights.push_back(std::isinf(h) ? std::nullopt : std::optional<double>(h));  // "free"
               }
               if (!std::isfinite(req.target_CL)) throw vlmfig::InputError("--cl: must be a finite number");
-              Output out(o->output);
+              Output out(o->common.output);
               out.refuse_input(o->case_file);
               std::unique_ptr<Output> svg;
               if (!o->svg.empty()) svg = std::make_unique<Output>(o->svg);
-              const vlmfig::TrimResult r = vlmfig::trim(c, req);
-              const std::string text = o->format == "json"  ? vlmfig::write_trim_json(r)
-                                       : o->format == "csv" ? vlmfig::write_trim_csv(r)
+              if (!o->common.quiet)
+                for (const auto& w : method_warnings(c)) std::cerr << "vlmfig trim: warning: " << w << "\n";
+              // One height at a time (trim() does the same), with a progress line after each.
+              vlmfig::TrimRequest none = req;
+              none.heights.clear();
+              vlmfig::TrimResult r = vlmfig::trim(c, none);
+              const auto t0 = std::chrono::steady_clock::now();
+              for (std::size_t i = 0; i < req.heights.size(); ++i) {
+                r.points.push_back(vlmfig::trim_point(c, req, req.heights[i]));
+                if (o->common.show_progress()) {
+                  const auto& p = r.points.back();
+                  char where[48], line[200];
+                  if (p.height_over_span) std::snprintf(where, sizeof where, "h/b %g", *p.height_over_span);
+                  else std::snprintf(where, sizeof where, "free air");
+                  std::snprintf(line, sizeof line, "vlmfig trim: %zu/%zu trimmed (%s: alpha %.3f deg, delta %.3f deg), %.1f s\n",
+                                i + 1, req.heights.size(), where, p.alpha_deg, p.deflection_deg,
+                                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+                  std::cerr << line;
+                }
+              }
+              const std::string text = o->common.format == "json"  ? vlmfig::write_trim_json(r)
+                                       : o->common.format == "csv" ? vlmfig::write_trim_csv(r)
                                                             : vlmfig::write_trim_table(r);
               const std::string plot = svg ? vlmfig::plot::write_trim_svg(r) : std::string();
               out.commit(text);

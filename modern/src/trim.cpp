@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "vlmfig/planform.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -180,8 +182,37 @@ class Trimmer {
     } else {
       tp.untrimmed_touches_ground = true;
     }
+    stability(tp, a, d, e.loads);
     tp.solves = solves_;
     return tp;
+  }
+
+  // Central differences about the trim point (one-sided next to the ground).
+  void stability(TrimPoint& tp, double a, double d, const Loads& at) {
+    const auto diff = [&](bool alpha, double h, double& dcl, double& dcm) {
+      const Eval p = alpha ? eval(a + h, d) : eval(a, d + h);
+      const Eval m = alpha ? eval(a - h, d) : eval(a, d - h);
+      if (p.ok && m.ok) {
+        dcl = (p.loads.CL - m.loads.CL) / (2 * h);
+        dcm = (p.loads.CM - m.loads.CM) / (2 * h);
+        return;
+      }
+      const Eval& q = p.ok ? p : m;
+      if (!q.ok)
+        throw TrimRefused("trim at " + height_text(h_) + ": the wing touches the ground on both sides of the trim point "
+                          "within " + fmt("%g", h) + " deg (no stability derivative): " + p.why);
+      const double s = p.ok ? h : -h;
+      dcl = (q.loads.CL - at.CL) / s;
+      dcm = (q.loads.CM - at.CM) / s;
+      tp.stability_one_sided = true;
+    };
+    diff(true, c_.derivatives.alpha_step_deg, tp.CL_alpha_per_deg, tp.CM_alpha_per_deg);
+    diff(false, c_.derivatives.flap_step_deg, tp.CL_delta_per_deg, tp.CM_delta_per_deg);
+    tp.dCM_dCL = tp.CM_alpha_per_deg / tp.CL_alpha_per_deg;
+    const double cref = c_.reference.chord.value_or(c_.planform.root_chord);
+    tp.neutral_point_x = c_.reference.moment_x - tp.dCM_dCL * cref;
+    tp.static_margin_mac = (tp.neutral_point_x - c_.reference.moment_x) / mean_aerodynamic_chord(c_);
+    tp.static_margin_root = (tp.neutral_point_x - c_.reference.moment_x) / c_.planform.root_chord;
   }
 
  private:
@@ -239,6 +270,25 @@ TrimPoint trim_point(const Case& c, const TrimRequest& req, std::optional<double
   return t.run();
 }
 
+double mean_aerodynamic_chord(const Case& c) {
+  const PlanformGeometry g = make_planform(c.planform, c.model);
+  // Composite Simpson on 4096 intervals of the half span: exact for the
+  // quadratic c^2 of a straight-tapered part, error O(h^2) at a crank's kink
+  // (about 1e-8 relative), and 1e-6 relative for the elliptic chord's
+  // square-root end.
+  constexpr int n = 4096;
+  const double s = g.semi_span, h = s / n;
+  double a1 = 0.0, a2 = 0.0;
+  for (int i = 0; i <= n; ++i) {
+    const double y = std::min(s, i * h);
+    const double ch = 1.0 + g.trailing_edge_extra(y) - g.true_x_leading_edge(y);
+    const double w = (i == 0 || i == n) ? 1.0 : (i % 2 ? 4.0 : 2.0);
+    a1 += w * ch;
+    a2 += w * ch * ch;
+  }
+  return a2 / a1 * c.planform.root_chord;  // (2/S) int c^2 = int c^2 / int c (half span)
+}
+
 TrimResult trim(const Case& c, const TrimRequest& req) {
   TrimResult r;
   r.variant = c.model.variant;
@@ -248,6 +298,10 @@ TrimResult trim(const Case& c, const TrimRequest& req) {
   r.edge = req.flap < c.flaps.size() ? c.flaps[req.flap].edge : FlapEdge::trailing;
   r.moment_x = c.reference.moment_x;
   r.reference_chord = c.reference.chord.value_or(c.planform.root_chord);
+  r.root_chord = c.planform.root_chord;
+  r.mean_aerodynamic_chord = mean_aerodynamic_chord(c);
+  r.alpha_step_deg = c.derivatives.alpha_step_deg;
+  r.flap_step_deg = c.derivatives.flap_step_deg;
   r.cl_tolerance = req.cl_tolerance;
   r.cm_tolerance = req.cm_tolerance;
   for (const auto& h : req.heights) r.points.push_back(trim_point(c, req, h));
@@ -276,6 +330,14 @@ nlohmann::json trim_to_json(const TrimResult& r) {
                     {"chord", r.reference_chord},
                     {"axes", "body: x aft from apex along root chord, z up; CM positive nose-up"}};
   j["tolerance"] = {{"CL", r.cl_tolerance}, {"CM", r.cm_tolerance}};
+  j["stability"] = {{"root_chord", r.root_chord},
+                    {"mean_aerodynamic_chord", r.mean_aerodynamic_chord},
+                    {"alpha_step_deg", r.alpha_step_deg},
+                    {"flap_step_deg", r.flap_step_deg},
+                    {"definition",
+                     "at the trim point and height: dCM/dCL = CM_alpha / CL_alpha (delta fixed); neutral point x_np = "
+                     "moment_x - dCM/dCL * reference chord; static margin (x_np - moment_x) / chord, positive stable; "
+                     "central differences (one-sided next to the ground)"}};
   j["lift_lost_definition"] = "CL at alpha_deg with the trim flap at 0 deg, minus target_CL";
   json pts = json::array();
   for (const TrimPoint& p : r.points) {
@@ -290,6 +352,15 @@ nlohmann::json trim_to_json(const TrimResult& r) {
     o["CL_untrimmed"] = p.untrimmed_touches_ground ? json(nullptr) : json(p.CL_untrimmed);
     o["CM_untrimmed"] = p.untrimmed_touches_ground ? json(nullptr) : json(p.CM_untrimmed);
     o["lift_lost"] = p.untrimmed_touches_ground ? json(nullptr) : json(p.lift_lost);
+    o["CL_alpha_per_deg"] = p.CL_alpha_per_deg;
+    o["CM_alpha_per_deg"] = p.CM_alpha_per_deg;
+    o["dCM_dCL"] = p.dCM_dCL;
+    o["neutral_point_x"] = p.neutral_point_x;
+    o["static_margin_mac"] = p.static_margin_mac;
+    o["static_margin_root_chord"] = p.static_margin_root;
+    o["CL_delta_per_deg"] = p.CL_delta_per_deg;
+    o["CM_delta_per_deg"] = p.CM_delta_per_deg;
+    o["stability_one_sided"] = p.stability_one_sided;
     o["iterations"] = p.iterations;
     o["solves"] = p.solves;
     o["converged"] = p.converged;
@@ -307,13 +378,17 @@ std::string write_trim_csv(const TrimResult& r) {
   trim_to_json(r);  // finiteness check
   std::ostringstream os;
   os << "height_over_span,alpha_deg,deflection_deg,CL,CM,CL_potential,CL_vortex,CL_untrimmed,CM_untrimmed,lift_lost,"
-        "iterations,solves,converged\n";
+        "CL_alpha_per_deg,CM_alpha_per_deg,dCM_dCL,neutral_point_x,static_margin_mac,static_margin_root_chord,"
+        "CL_delta_per_deg,CM_delta_per_deg,stability_one_sided,iterations,solves,converged\n";
   for (const TrimPoint& p : r.points) {
     const bool u = !p.untrimmed_touches_ground;
     os << (p.height_over_span ? num(*p.height_over_span) : "") << "," << num(p.alpha_deg) << ","
        << num(p.deflection_deg) << "," << num(p.CL) << "," << num(p.CM) << "," << num(p.CL_potential) << ","
        << num(p.CL_vortex) << "," << (u ? num(p.CL_untrimmed) : "") << "," << (u ? num(p.CM_untrimmed) : "") << ","
-       << (u ? num(p.lift_lost) : "") << "," << p.iterations << "," << p.solves << ","
+       << (u ? num(p.lift_lost) : "") << "," << num(p.CL_alpha_per_deg) << "," << num(p.CM_alpha_per_deg) << ","
+       << num(p.dCM_dCL) << "," << num(p.neutral_point_x) << "," << num(p.static_margin_mac) << ","
+       << num(p.static_margin_root) << "," << num(p.CL_delta_per_deg) << "," << num(p.CM_delta_per_deg) << ","
+       << (p.stability_one_sided ? "true" : "false") << "," << p.iterations << "," << p.solves << ","
        << (p.converged ? "true" : "false") << "\n";
   }
   return os.str();
@@ -337,6 +412,22 @@ std::string write_trim_table(const TrimResult& r) {
     // CM is printed to 1e-7 so that a residual below the 1e-6 tolerance shows as 0.
     std::snprintf(buf, sizeof buf, "%8s %9.4f %9.4f %9.4f %10.7f %9.4f %9.4f %9s %9s %5d\n", hb.c_str(), p.alpha_deg,
                   p.deflection_deg, p.CL, p.CM + 0.0, p.CL_potential, p.CL_vortex, u.c_str(), l.c_str(), p.iterations);
+    os << buf;
+  }
+  std::snprintf(buf, sizeof buf,
+                "stability at the trim point (per deg; x_np = moment_x - dCM/dCL * ref. chord; static margin "
+                "(x_np - moment_x) on the MAC %.4f and the root chord %.4f, positive stable):\n",
+                r.mean_aerodynamic_chord, r.root_chord);
+  os << buf;
+  std::snprintf(buf, sizeof buf, "%8s %9s %10s %9s %9s %9s %9s %10s %10s\n", "h/b", "CL_a", "CM_a", "dCM/dCL", "x_np",
+                "SM_mac", "SM_c0", "CL_delta", "CM_delta");
+  os << buf;
+  for (const TrimPoint& p : r.points) {
+    const std::string hb = p.height_over_span ? fmt("%.4f", *p.height_over_span) : "free";
+    std::snprintf(buf, sizeof buf, "%8s %9.5f %10.6f %9.4f %9.4f %9.4f %9.4f %10.6f %10.6f%s\n", hb.c_str(),
+                  p.CL_alpha_per_deg, p.CM_alpha_per_deg, p.dCM_dCL, p.neutral_point_x, p.static_margin_mac,
+                  p.static_margin_root, p.CL_delta_per_deg, p.CM_delta_per_deg,
+                  p.stability_one_sided ? " (one-sided)" : "");
     os << buf;
   }
   return os.str();

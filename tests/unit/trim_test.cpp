@@ -245,3 +245,55 @@ TEST(TrimCli, RefusalExitsTwoWithReasonAndNoFile) {
   EXPECT_EQ(flap.status, 2) << flap.out;
   EXPECT_NE(flap.out.find("--flap 3: index out of range"), std::string::npos) << flap.out;
 }
+
+namespace {
+// Central difference of (CL, CM) from two independent analyses of the case
+// at x - h and x + h (alpha, or the flap's deflection).
+std::pair<double, double> independent_slope(vlmfig::Case c, const vlmfig::TrimPoint& p, bool alpha, double h) {
+  c.flight.height_over_span.clear();
+  if (p.height_over_span) c.flight.height_over_span = {*p.height_over_span};
+  c.flight.alpha_deg = alpha ? std::vector<double>{p.alpha_deg - h, p.alpha_deg + h} : std::vector<double>{p.alpha_deg};
+  c.flaps[0].deflection_deg =
+      alpha ? std::vector<double>{p.deflection_deg} : std::vector<double>{p.deflection_deg - h, p.deflection_deg + h};
+  const vlmfig::Result r = vlmfig::analyze(c);
+  return {(r.points.at(1).loads.CL - r.points.at(0).loads.CL) / (2 * h),
+          (r.points.at(1).loads.CM - r.points.at(0).loads.CM) / (2 * h)};
+}
+}  // namespace
+
+TEST(TrimStability, DerivativesNeutralPointAndMarginAgreeWithIndependentRuns) {
+  const vlmfig::Case c = vlmfig::io::parse_case(elevon_case(0.62));
+  // A pointed delta's mean aerodynamic chord is 2/3 of the root chord
+  // (Simpson's rule is exact for the quadratic c^2: round-off only).
+  EXPECT_NEAR(vlmfig::mean_aerodynamic_chord(c), 2.0 / 3.0, 1e-12);
+  vlmfig::TrimRequest req;
+  req.target_CL = 0.5;
+  req.heights = {0.3, std::nullopt};
+  const vlmfig::TrimResult r = vlmfig::trim(c, req);
+  for (const vlmfig::TrimPoint& p : r.points) {
+    // The trim differences over +-0.5 deg, these over +-0.25 deg: they differ
+    // by the truncation error f''' h^2 / 6 (vortex lift's curvature), under
+    // 1e-3 relative on this wing; 2e-3 leaves a factor 2.
+    const auto [cla, cma] = independent_slope(c, p, true, 0.25);
+    EXPECT_NEAR(p.CL_alpha_per_deg, cla, 2e-3 * std::abs(cla));
+    EXPECT_NEAR(p.CM_alpha_per_deg, cma, 2e-3 * std::abs(cma) + 1e-6);
+    const auto [cld, cmd] = independent_slope(c, p, false, 0.25);
+    EXPECT_NEAR(p.CL_delta_per_deg, cld, 2e-3 * std::abs(cld));
+    EXPECT_NEAR(p.CM_delta_per_deg, cmd, 2e-3 * std::abs(cmd));
+    EXPECT_FALSE(p.stability_one_sided);
+    // Neutral point: the moment about it does not change with CL (to the
+    // same truncation error, times the lever of dCM/dCL ~ 0.05).
+    vlmfig::Case about_np = c;
+    about_np.reference.moment_x = p.neutral_point_x;
+    const auto [cla2, cma2] = independent_slope(about_np, p, true, 0.25);
+    EXPECT_LT(std::abs(cma2 / cla2), 2e-4) << "dCM/dCL about the neutral point";
+    // Static margins: the same length on the two chords (root chord 1, MAC 2/3).
+    EXPECT_NEAR(p.static_margin_root, p.neutral_point_x - 0.62, 1e-12);
+    EXPECT_NEAR(p.static_margin_mac, p.static_margin_root * 1.5, 1e-12);
+    EXPECT_NEAR(p.dCM_dCL, -p.static_margin_root, 1e-12);  // reference chord = root chord
+  }
+  // All three output formats carry the stability numbers.
+  EXPECT_NE(vlmfig::write_trim_json(r).find("\"static_margin_mac\""), std::string::npos);
+  EXPECT_NE(vlmfig::write_trim_csv(r).find("neutral_point_x,static_margin_mac,static_margin_root_chord"), std::string::npos);
+  EXPECT_NE(vlmfig::write_trim_table(r).find("SM_mac"), std::string::npos);
+}

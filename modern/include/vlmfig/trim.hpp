@@ -17,6 +17,12 @@
 // deflection costs against the undeflected wing at the same alpha (positive:
 // trimming costs lift, e.g. a trailing-edge-up elevon).
 //
+// Stability at the trim point (TrimPoint): dCL/dalpha, dCM/dalpha,
+// dCM/dCL = CM_alpha / CL_alpha, the neutral point x_np = x_ref - c_ref dCM/dCL
+// (where dCM/dCL about it is zero: CM(x) = CM(x_ref) + CL (x - x_ref) / c_ref),
+// the static margin (x_np - x_ref) on the mean aerodynamic chord and on the
+// root chord (positive: stable), and the flap's dCL/ddelta, dCM/ddelta.
+//
 // Diagnostics: with the environment variable VLMFIG_TRIM_TRACE set, every
 // Newton iterate (alpha, delta, CL - target, CM) is printed to stderr.
 #pragma once
@@ -62,6 +68,17 @@ struct TrimPoint {
   // The undeflected wing at alpha_deg touches the ground: the three
   // *_untrimmed/lift_lost values are absent (JSON null, CSV empty).
   bool untrimmed_touches_ground = false;
+  // Stability at the trim point, at its height: central differences of the
+  // case's [derivatives] alpha_step_deg (delta held) and flap_step_deg
+  // (alpha held), one-sided where the wing would touch the ground on one
+  // side. Per degree; CM about the moment reference on the reference chord.
+  double CL_alpha_per_deg = 0.0, CM_alpha_per_deg = 0.0;
+  double CL_delta_per_deg = 0.0, CM_delta_per_deg = 0.0;  // the trim flap's control power
+  double dCM_dCL = 0.0;           // CM_alpha / CL_alpha (delta fixed)
+  double neutral_point_x = 0.0;   // moment_x - dCM_dCL * reference chord (case units)
+  double static_margin_mac = 0.0;   // (neutral_point_x - moment_x) / mean aerodynamic chord
+  double static_margin_root = 0.0;  // (neutral_point_x - moment_x) / root chord
+  bool stability_one_sided = false;  // a difference was one-sided (ground)
   int iterations = 0;         // Newton iterations
   int solves = 0;             // solve_point calls, the untrimmed one included
   bool converged = false;
@@ -75,6 +92,9 @@ struct TrimResult {
   FlapEdge edge = FlapEdge::trailing;
   double moment_x = 0.0;
   double reference_chord = 1.0;
+  double root_chord = 1.0;
+  double mean_aerodynamic_chord = 1.0;  // (2 / S) * integral over the half span of c(y)^2 dy (case units)
+  double alpha_step_deg = 0.5, flap_step_deg = 0.5;  // of the stability derivatives
   double cl_tolerance = 0.0, cm_tolerance = 0.0;
   std::vector<TrimPoint> points;
 };
@@ -87,6 +107,9 @@ std::size_t select_flap(const Case& c, const std::string& spec);
 // One height; throws TrimRefused or AnalysisError (see above).
 TrimPoint trim_point(const Case& c, const TrimRequest& req, std::optional<double> height_over_span);
 TrimResult trim(const Case& c, const TrimRequest& req);
+// Mean aerodynamic chord of the case's planform (case units):
+// (2 / S) * integral from 0 to b/2 of c(y)^2 dy, S the planform area.
+double mean_aerodynamic_chord(const Case& c);
 
 inline constexpr const char* kTrimSchema = "vlmfig-trim/1";
 std::string write_trim_json(const TrimResult& r);

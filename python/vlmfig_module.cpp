@@ -266,7 +266,7 @@ py::dict result_arrays(const vlmfig::Result& r, std::size_t nflaps) {
   std::vector<double> alpha(n), hb(n), clp(n), clv(n), cl(n), cmp(n), cmv(n), cm(n), kp(n), kv(n), resid(n);
   // Drag (suction.hpp): L/D and e are NaN where undefined (CD = 0, CDi_trefftz
   // = 0: alpha 0 of an uncambered wing), where the point list has None.
-  std::vector<double> cd(n), cdi(n), cdt(n), lod(n), eff(n), clvs(n), kvse(n);
+  std::vector<double> cd(n), cdi(n), cdt(n), lod(n), eff(n), clvs(n), kvse(n), cdp(n);
   std::vector<std::vector<double>> flaps(n);
   bool have_da = n > 0, have_dd = n > 0 && nflaps > 0;
   std::vector<double> dcla(n), dcma(n);
@@ -292,6 +292,11 @@ py::dict result_arrays(const vlmfig::Result& r, std::size_t nflaps) {
     cd[i] = p.loads.CD;
     cdi[i] = p.loads.CDi;
     cdt[i] = p.loads.CDi_trefftz;
+    if (p.lifting_line) {  // the lifting line's drag is in its record (as in the JSON point)
+      cdi[i] = p.lifting_line->CDi;
+      cdt[i] = p.lifting_line->CDi_trefftz;
+      cdp[i] = p.lifting_line->CD_profile;
+    }
     lod[i] = p.loads.L_over_D.value_or(NAN);
     eff[i] = p.loads.e.value_or(NAN);
     clvs[i] = p.loads.CL_vortex_side;
@@ -341,6 +346,10 @@ py::dict result_arrays(const vlmfig::Result& r, std::size_t nflaps) {
     a["e"] = vector_array(eff);
     a["CL_vortex_side"] = vector_array(clvs);
     a["Kv_se"] = vector_array(kvse);
+  } else {
+    a["CDi"] = vector_array(cdi);
+    a["CDi_trefftz"] = vector_array(cdt);
+    a["CD_profile"] = vector_array(cdp);
   }
   a["wake_iterations"] = vector_array(iterations);
   a["wake_converged"] = bool_array(converged);

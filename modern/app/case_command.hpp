@@ -3,15 +3,19 @@
 // errors to the exit codes of commands.hpp.
 #pragma once
 
+#include <unistd.h>
+
 #include <exception>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "output.hpp"
 #include "vlmfig/analysis.hpp"  // InputError
 #include "vlmfig/case.hpp"
 #include "vlmfig/io/toml_reader.hpp"
+#include "vlmfig/lifting_line.hpp"
 #include "vlmfig/model.hpp"
 
 namespace vlmfig::cli {
@@ -19,6 +23,42 @@ namespace vlmfig::cli {
 // --variant legacy|reference (empty: the case's [model]).
 inline void add_variant_option(CLI::App* cmd, std::string& variant) {
   cmd->add_option("--variant", variant, "override [model] variant")->check(CLI::IsMember({"legacy", "reference"}));
+}
+
+// The options every subcommand that writes a result shares (README, "Common
+// options"): --format (of `formats`, the first the default), -o/--output,
+// --quiet (no progress and no warnings on stderr; errors still) and, where a
+// command reports progress, --progress (on stderr even when it is not a
+// terminal).
+struct CommonOptions {
+  std::string format, output;
+  bool quiet = false, progress = false;
+  // Progress lines wanted: not --quiet, and --progress or stderr a terminal.
+  bool show_progress() const;
+};
+inline bool CommonOptions::show_progress() const { return !quiet && (progress || ::isatty(2)); }
+inline void add_common_options(CLI::App* cmd, CommonOptions& o, const std::vector<std::string>& formats,
+                               bool with_progress) {
+  o.format = formats.front();
+  cmd->add_option("--format", o.format, "output format")->check(CLI::IsMember(formats))->capture_default_str();
+  cmd->add_option("-o,--output", o.output, "output file (default: stdout); written atomically");
+  cmd->add_flag("--quiet", o.quiet, "no progress and no warnings on stderr (errors still)");
+  if (with_progress) cmd->add_flag("--progress", o.progress, "show progress on stderr even when it is not a terminal");
+}
+
+// Warnings of a case about to be run by [model] method (printed unless
+// --quiet): the lifting line's own, and what it does not compute.
+inline std::vector<std::string> method_warnings(const vlmfig::Case& c) {
+  std::vector<std::string> w = vlmfig::lifting_line_warnings(c);
+  if (c.method == vlmfig::Method::lifting_line && c.derivatives.alpha)
+    w.push_back("[derivatives] alpha = true: the lifting line computes no alpha derivatives (dCL/dalpha, "
+                "dCM/dalpha are absent from its result); difference two alphas of the sweep, or use "
+                "method = \"vortex_lattice\"");
+  if (c.method == vlmfig::Method::lifting_line && c.derivatives.flaps && !c.flaps.empty())
+    w.push_back("[derivatives] flaps = true: the lifting line computes no flap derivatives (dCL/ddelta, "
+                "dCM/ddelta are absent from its result); difference two deflections of the sweep, or use "
+                "method = \"vortex_lattice\"");
+  return w;
 }
 
 // Replaces the case's [model] by the preset --variant names, if any.

@@ -1,9 +1,10 @@
-// vlmfig flapping CASE.toml [-o FILE] [--svg FILE]: quasi-steady flapping study
+// vlmfig flapping CASE.toml [--format json|csv|table] [-o FILE] [--svg FILE] [--quiet]: quasi-steady flapping study
 // (flapping.hpp; docs/lifting-line.md).
 #include <cstdio>
 #include <iostream>
 #include <memory>
 
+#include "case_command.hpp"
 #include "commands.hpp"
 #include "output.hpp"
 #include "vlmfig/case.hpp"
@@ -15,8 +16,45 @@ namespace vlmfig::cli {
 namespace {
 
 struct FlappingCliOptions {
-  std::string case_file, output, svg;
+  std::string case_file, svg;
+  CommonOptions common;
 };
+
+// --format csv: one row per time step; table: the cycle's summary, then the
+// same columns aligned (the JSON has every field, twist distributions too).
+std::string flapping_rows(const vlmfig::FlappingResult& r, bool csv) {
+  std::string out;
+  char b[256];
+  const char* head[] = {"t_over_tau", "CL", "CDi", "CPf", "alpha_root_deg", "flapping_rate", "washout_deg"};
+  for (std::size_t k = 0; k < 7; ++k) {
+    if (csv) out += std::string(k ? "," : "") + head[k];
+    else {
+      std::snprintf(b, sizeof b, "%16s", head[k]);
+      out += b;
+    }
+  }
+  out += "\n";
+  constexpr double deg = 180.0 / 3.14159265358979323846;
+  for (std::size_t i = 0; i < r.time.size(); ++i) {
+    const double v[] = {r.time[i], r.CL[i], r.CDi[i], r.CPf[i], r.alpha[i] * deg, r.flapping_rate[i], r.washout[i] * deg};
+    for (std::size_t k = 0; k < 7; ++k) {
+      std::snprintf(b, sizeof b, csv ? "%s%.17g" : "%s%16.6g", csv && k ? "," : "", v[k]);
+      out += b;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string flapping_table(const vlmfig::FlappingOptions& o, const vlmfig::FlappingResult& r) {
+  char b[400];
+  std::snprintf(b, sizeof b,
+                "vlmfig flapping: A = %g, %zu time steps\nideal propulsive efficiency %.4f %%, mean CPf %.6f, "
+                "rms flapping rate %.5f, mean CL %.5f, mean CDi %.6f\n",
+                o.aspect_ratio, r.time.size(), 100.0 * r.ideal_propulsive_efficiency, r.mean_power_coefficient,
+                r.rms_flapping_rate, r.mean_CL, r.mean_CDi);
+  return b + flapping_rows(r, false);
+}
 
 // CL, CDi and CPf over one cycle (the seed's figures), three panels; for the
 // twisting cycles a fourth: the twist against z/b at four instants (the
@@ -79,13 +117,13 @@ std::pair<CLI::App*, Runner> add_flapping(CLI::App& app, const Context&) {
   auto o = std::make_shared<FlappingCliOptions>();
   CLI::App* cmd = app.add_subcommand("flapping", "quasi-steady flapping-wing propulsive efficiency ([flapping] case)");
   cmd->add_option("case", o->case_file, "flapping case file (TOML, a [flapping] table)")->required();
-  cmd->add_option("-o,--output", o->output, "output file (JSON; default: stdout)");
+  add_common_options(cmd, o->common, {"json", "csv", "table"}, false);
   cmd->add_option("--svg", o->svg, "also write CL, CDi and CPf over the cycle as an SVG figure");
   return {cmd, [o] {
             try {
               const vlmfig::FlappingOptions opt = vlmfig::read_flapping_file(o->case_file);
               const vlmfig::FlappingResult r = vlmfig::solve_flapping(opt);
-              Output out(o->output);
+              Output out(o->common.output);
               out.refuse_input(o->case_file);
               if (!o->svg.empty()) {
                 try {
@@ -96,7 +134,9 @@ std::pair<CLI::App*, Runner> add_flapping(CLI::App& app, const Context&) {
                   return 2;
                 }
               }
-              out.commit(vlmfig::flapping_json(opt, r));
+              out.commit(o->common.format == "json"  ? vlmfig::flapping_json(opt, r)
+                         : o->common.format == "csv" ? flapping_rows(r, true)
+                                                     : flapping_table(opt, r));
               return 0;
             } catch (const std::invalid_argument& e) {
               std::cerr << "vlmfig: " << o->case_file << ": " << e.what() << "\n";

@@ -21,6 +21,7 @@
 #include <optional>
 #include <sstream>
 
+#include "case_command.hpp"
 #include "commands.hpp"
 #include "output.hpp"
 #include "vlmfig/analysis.hpp"
@@ -268,19 +269,20 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
             return guarded(o->case_file, [&] {
               using vlmfig::io::SweepError;
               std::string case_bytes;  // read once: a piped case has its bytes only once
-              vlmfig::Case c = vlmfig::io::read_case_file(o->case_file, &case_bytes);
+              // --method replaces [model] method before the engine's defaults (a lifting line without
+              // [lattice] spanwise: 40 sections a half, as with [model] method = "lifting_line").
+              std::optional<vlmfig::Method> method;
+              if (!o->method.empty())
+                method = o->method == "lifting-line" ? vlmfig::Method::lifting_line : vlmfig::Method::vortex_lattice;
+              vlmfig::Case c = vlmfig::io::read_case_file(o->case_file, &case_bytes, method);
               if (o->variant == "legacy") c.model = vlmfig::model_preset(vlmfig::Variant::legacy);
               if (o->variant == "reference") c.model = vlmfig::model_preset(vlmfig::Variant::reference);
               if (!o->variant.empty()) vlmfig::io::check_case(c);  // e.g. alpha = 0 is valid for reference only
-              if (!o->method.empty()) {
-                c.method = o->method == "lifting-line" ? vlmfig::Method::lifting_line : vlmfig::Method::vortex_lattice;
-                vlmfig::io::check_case(c);
-              }
               if (c.method == vlmfig::Method::lifting_line && o->solver == "fortran")
                 throw SweepError("--solver fortran runs the 1990 vortex lattice only, not [model] method = "
                                  "\"lifting_line\"");
               if (!o->quiet)
-                for (const auto& w : vlmfig::lifting_line_warnings(c)) std::cerr << "vlmfig: warning: " << w << "\n";
+                for (const auto& w : method_warnings(c)) std::cerr << "vlmfig: warning: " << w << "\n";
               const bool to_file = !o->output.empty() && o->output != "-";
               std::optional<vlmfig::io::ShardSpec> shard;
               if (!o->shard.empty()) shard = vlmfig::io::parse_shard(o->shard);

@@ -187,6 +187,10 @@ QuantityConvergence estimate(const std::string& name, const std::vector<double>&
 }
 
 ConvergenceStudy converge(const Case& base, std::vector<LatticeSize> lattices) {
+  return converge(base, std::move(lattices), ConvergeProgress{});
+}
+
+ConvergenceStudy converge(const Case& base, std::vector<LatticeSize> lattices, const ConvergeProgress& on_point) {
   if (lattices.size() < 2) throw InputError("--lattices: at least two lattices are needed for a convergence study");
   std::stable_sort(lattices.begin(), lattices.end(),
                    [](const LatticeSize& a, const LatticeSize& b) { return a.panels() < b.panels(); });
@@ -226,7 +230,11 @@ ConvergenceStudy converge(const Case& base, std::vector<LatticeSize> lattices) {
       }
       throw InputError(msg);
     }
-    runs.push_back(analyze_case(c));  // [model] method: lattice or lifting line
+    AnalysisHooks hooks;
+    const std::size_t li = runs.size(), npts = operating_points(c).size();
+    std::size_t done = 0;
+    if (on_point) hooks.on_point = [&](const PointResult&) { on_point(li, ++done, npts); };
+    runs.push_back(analyze_case(c, hooks));  // [model] method: lattice or lifting line
   }
   st.reference_chord = runs.front().reference_chord;
   st.moment_x = runs.front().moment_x;

@@ -180,6 +180,18 @@ class RunTest(unittest.TestCase):
         np.testing.assert_array_equal(r["arrays"]["flap_deflections_deg"][:, 0], case["flaps"][0]["deflection_deg"])
 
 
+class LiftingLineArraysTest(unittest.TestCase):
+    def test_lifting_line_arrays_carry_its_drag(self):
+        # The lifting line's CDi, CDi_trefftz and CD_profile, one entry per
+        # point, equal to the point list's values (the same doubles).
+        r = vlmfig.run(EXAMPLES / "lifting_line_rectangle_ground.toml")
+        a = r["arrays"]
+        for k in ["CDi", "CDi_trefftz", "CD_profile"]:
+            self.assertEqual(a[k].shape, (len(r["points"]),), k)
+            np.testing.assert_array_equal(a[k], [p[k] for p in r["points"]], err_msg=k)
+        self.assertTrue((a["CDi_trefftz"] > 0).all())  # lifting wing, alpha 2 and 4 deg
+
+
 class ErrorTest(unittest.TestCase):
     def assert_case_error(self, case, key, fragment=None):
         with self.assertRaises(ValueError) as cm:

@@ -34,6 +34,7 @@
 // round-off" with GCI 0.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -118,6 +119,15 @@ struct ConvergenceStudy {
 // Throws InputError when a lattice is refused by validate() (naming the
 // lattice) or fewer than two lattices are given.
 ConvergenceStudy converge(const Case& c, std::vector<LatticeSize> lattices);
+// The same, calling `on_point(lattice, point, points)` after each operating
+// point of each lattice (lattice 0-based coarse to fine, as the study orders them, `point`
+// 1-based of `points`): the CLI's progress line and time estimate.
+using ConvergeProgress = std::function<void(std::size_t lattice, std::size_t point, std::size_t points)>;
+ConvergenceStudy converge(const Case& c, std::vector<LatticeSize> lattices, const ConvergeProgress& on_point);
+
+// The default study of `vlmfig converge`: four lattices (the fewest with
+// which the asymptotic-range test can be made), refined by 2 each way.
+inline constexpr const char* kDefaultConvergeLattices = "4x4,8x8,16x16,32x32";
 
 // The estimate for one sequence of values (coarse to fine, all present) on
 // cell sizes h (same order). Exposed for tests against hand-made sequences.

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <stdexcept>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -24,11 +25,16 @@ class CaseError : public std::runtime_error {
 };
 
 // Parses and validates (validate()); throws CaseError on the first problem.
-Case parse_case(std::string_view toml_text, std::string_view source_name = "<string>");
+// `method`, if given, replaces [model] method before the engine's defaults
+// are applied (the CLI's --method: a lifting line without [lattice] spanwise
+// gets kLiftingLineDefaultSections, as with [model] method).
+Case parse_case(std::string_view toml_text, std::string_view source_name = "<string>",
+                std::optional<Method> method = std::nullopt);
 // Reads the file once (a pipe, FIFO or /dev/stdin gives its bytes only
 // once), at most 1 MiB: `bytes`, if given, receives exactly the bytes parsed
 // (the case fingerprint is computed from them).
-Case read_case_file(const std::filesystem::path& path, std::string* bytes = nullptr);
+Case read_case_file(const std::filesystem::path& path, std::string* bytes = nullptr,
+                    std::optional<Method> method = std::nullopt);
 // The bytes of a case file, read once and at most 1 MiB (CaseError beyond).
 std::string read_case_bytes(const std::filesystem::path& path);
 

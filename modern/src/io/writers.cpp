@@ -362,6 +362,19 @@ ResultMeta meta_from_json(const nlohmann::json& j) {
   return m;
 }
 
+namespace {
+// Kp = CL_potential / (sin a cos^2 a) and Kv = CL_vortex / (sin^2 a cos a)
+// are the suction analogy's lift constants of the undeflected wing (per
+// radian of its angle of attack); with a flap deflected the lift is no
+// longer the wing's at alpha alone (at alpha 0, delta -5: CL < 0 while
+// "Kp" = 3.43), so the table and the CSV leave them out there (the JSON
+// keeps the numbers; docs/case-format.md, result fields).
+bool kp_kv_defined(const PointResult& p) {
+  return std::all_of(p.point.flap_deflections_deg.begin(), p.point.flap_deflections_deg.end(),
+                     [](double d) { return d == 0.0; });
+}
+}  // namespace
+
 std::string write_csv(const Result& r) {
   require_finite(to_json(r), "result");
   std::ostringstream os;
@@ -390,7 +403,8 @@ std::string write_csv(const Result& r) {
     for (double d : p.point.flap_deflections_deg) os << "," << num(d);
     const Loads& l = p.loads;
     os << "," << num(l.CL_potential) << "," << num(l.CL_vortex) << "," << num(l.CL) << "," << num(l.CM_potential)
-       << "," << num(l.CM_vortex) << "," << num(l.CM) << "," << num(l.Kp) << "," << num(l.Kv) << ","
+       << "," << num(l.CM_vortex) << "," << num(l.CM) << "," << (kp_kv_defined(p) ? num(l.Kp) : "") << ","
+       << (kp_kv_defined(p) ? num(l.Kv) : "") << ","
        << to_string(p.wake.model) << "," << p.wake.iterations << "," << (p.wake.converged ? "true" : "false") << ","
        << num(p.wake.residual_deg) << "," << (p.rcond > 0.0 ? num(p.rcond) : "") << "," << num(kRcondWarnBelow)
        << "," << p.index;
@@ -458,8 +472,13 @@ std::string write_table(const Result& r) {
     // padded as %-14s would pad it; the numbers through a bounded buffer.
     std::snprintf(buf, sizeof buf, "%8.3f %8s ", p.point.alpha_deg, hb);
     os << buf << std::left << std::setw(14) << fl << std::right;
-    std::snprintf(buf, sizeof buf, " %9.4f %9.4f %9.4f %9.4f %9.4f %9.4f %8.4f %8.4f %9s %8s ", l.CL_potential,
-                  l.CL_vortex, l.CL, l.CM_potential, l.CM_vortex, l.CM, l.Kp, l.Kv, cd, ld);
+    char kp[32] = "n/a", kv[32] = "n/a";  // Kp, Kv: only where no flap is deflected (kp_kv_defined)
+    if (kp_kv_defined(p)) {
+      std::snprintf(kp, sizeof kp, "%.4f", l.Kp);
+      std::snprintf(kv, sizeof kv, "%.4f", l.Kv);
+    }
+    std::snprintf(buf, sizeof buf, " %9.4f %9.4f %9.4f %9.4f %9.4f %9.4f %8s %8s %9s %8s ", l.CL_potential,
+                  l.CL_vortex, l.CL, l.CM_potential, l.CM_vortex, l.CM, kp, kv, cd, ld);
     os << buf << std::left << std::setw(14) << wk << std::right << "\n";
     if (p.lifting_line) {
       const LiftingLineRecord& q = *p.lifting_line;

@@ -418,8 +418,11 @@ std::vector<ValidationIssue> validate(const Case& c) {
     const double a = c.flight.alpha_deg[i];
     // The suction analogy divides by sin(alpha) (Kp, Kv) and the ground
     // image by sin(alpha) (SECDIS): alpha = 0 is outside the 1990 method.
-    // model.zero_alpha_limits (Q2) removes both divisions; the wing must
-    // still be above the ground (alpha >= 0 with the height at the root TE).
+    // model.zero_alpha_limits (Q2) removes both divisions; with the exact
+    // ground image any alpha is then taken in ground effect, and the
+    // analysis refuses a point whose wing (apex, tips, flaps) would touch
+    // the ground, naming the least h/b (analysis.cpp ground_images): at
+    // alpha < 0 the apex is c0 sin|alpha| below the root trailing edge.
     const bool zero_ok = c.model.zero_alpha_limits;
     const bool ground_zero_ok = zero_ok && c.model.exact_ground_image;
     if (!finite(a) || !(std::fabs(a) < 90.0))
@@ -429,10 +432,10 @@ std::vector<ValidationIssue> validate(const Case& c) {
           "must be nonzero in the legacy variant (the 1990 Kp, Kv divide by sin alpha; the reference variant takes 0)");
     else if (std::any_of(c.flight.height_over_span.begin(), c.flight.height_over_span.end(),
                          [](double h) { return std::isfinite(h); }) &&
-             !(a > 0.0) && !(a == 0.0 && ground_zero_ok))
+             !(a > 0.0) && !ground_zero_ok)
       bad(idx("flight.alpha_deg", i), num(a),
-          ground_zero_ok ? "must be >= 0 in ground effect (the apex must stay above the ground)"
-                         : "must be > 0 in ground effect (the ground image divides h by sin alpha)");
+          "must be > 0 in ground effect with this [model] (the 1990 ground image divides h by sin alpha; the "
+          "reference variant's exact image takes alpha <= 0 while the wing stays above the ground)");
   }
   for (std::size_t i = 0; i < c.flight.height_over_span.size(); ++i) {
     const double h = c.flight.height_over_span[i];

@@ -155,8 +155,16 @@ std::vector<BadInput> table() {
   t.back().gap =
       "cmd_run.cpp applies --variant after reading and does not validate again: analyze() refuses the case as a "
       "computation error (exit 1). Fix: call vlmfig::io::check_case(c) after the override";
-  add("alpha < 0 in ground effect", "[flight]\nalpha_deg = -5.0\nheight_over_span = 0.5\n",
-      {"flight.alpha_deg[0] = -5", "in ground effect"});
+  // alpha < 0 in ground effect: the apex is c0 sin 5 deg = 0.087 below the
+  // root trailing edge, h = 0.05 b = 0.036 (70 deg delta, b = 0.728): the
+  // apex would be below the ground (issue 29: refused by the geometry, not
+  // by the sign of alpha).
+  add("alpha < 0 in ground effect, apex below the ground",
+      "[wake]\nmodel = \"flat\"\n[flight]\nalpha_deg = -5.0\nheight_over_span = 0.05\n",
+      {"flight.height_over_span = 0.05", "at or below the ground at alpha = -5 deg", "the minimum h/b"});
+  add("alpha < 0 in ground effect, legacy variant",
+      "[model]\nvariant = \"legacy\"\n[flight]\nalpha_deg = -5.0\nheight_over_span = 0.5\n",
+      {"flight.alpha_deg[0] = -5", "must be > 0 in ground effect"});
   add("h/b 0", "[flight]\nheight_over_span = 0.0\n",
       {"flight.height_over_span[0] = 0", "must be a number > 0 or \"free\""});
   add("h/b a word other than \"free\"", "[flight]\nheight_over_span = [0.1, \"ground\"]\n",

@@ -7,5 +7,7 @@ if(VLMFIG_BASH)
   add_test(NAME tutorial_commands_and_figures
            COMMAND ${VLMFIG_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/run_tutorial.sh ${PROJECT_SOURCE_DIR}
                    $<TARGET_FILE_DIR:vlmfig_cli>)
-  set_tests_properties(tutorial_commands_and_figures PROPERTIES LABELS tutorial TIMEOUT 300)
+  # Its scratch copy under the build tree (tests write nothing to /tmp).
+  set_tests_properties(tutorial_commands_and_figures PROPERTIES LABELS tutorial TIMEOUT 300
+                       ENVIRONMENT "TMPDIR=${CMAKE_BINARY_DIR}/tests/scratch")
 endif()

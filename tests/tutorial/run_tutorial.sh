@@ -22,6 +22,9 @@ src="$root/docs/tutorial"
 [ -f "$doc" ] || { echo "run_tutorial: $doc not found" >&2; exit 2; }
 [ -x "$bin/vlmfig" ] || { echo "run_tutorial: $bin/vlmfig not found" >&2; exit 2; }
 
+# The scratch copy: under $TMPDIR (ctest sets it to BUILD/tests/scratch),
+# removed at exit; the committed files change only with --update.
+mkdir -p "${TMPDIR:-/tmp}"
 work=$(mktemp -d "${TMPDIR:-/tmp}/vlmfig_tutorial.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 cp -r "$src/cases" "$work/cases"

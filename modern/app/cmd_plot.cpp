@@ -17,6 +17,7 @@ namespace {
 struct PlotArgs {
   std::string result_file, out = "plots", data_root, case_file;
   std::vector<std::string> select;
+  bool quiet = false;
 };
 
 std::pair<CLI::App*, Runner> add_plot(CLI::App& app, const Context& ctx) {
@@ -24,7 +25,8 @@ std::pair<CLI::App*, Runner> add_plot(CLI::App& app, const Context& ctx) {
   CLI::App* plot = app.add_subcommand(
       "plot", "SVG plots of a result: cl_alpha, cm_cl, ground_effect, control_derivatives (docs/views.md)");
   plot->add_option("result", o->result_file, "vlmfig-result/1 JSON file (vlmfig run --format json)")->required();
-  plot->add_option("--out", o->out, "output directory (created if needed)")->capture_default_str();
+  plot->add_option("-o,--out", o->out, "output directory (created if needed)")->capture_default_str();
+  plot->add_flag("--quiet", o->quiet, "no notes and no 'skipped' lines on stderr (errors still)");
   plot->add_option("--data-root", o->data_root,
                    "repository root holding validation_data/ for experimental overlays (default: found from the "
                    "current directory, then from this executable)");
@@ -64,8 +66,10 @@ std::pair<CLI::App*, Runner> add_plot(CLI::App& app, const Context& ctx) {
                            : std::filesystem::path(o->result_file).filename().string();
             try {
               const auto set = vlmfig::plot::make_sweep_plots(doc, po);
-              for (const auto& n : set.notes) std::cerr << "vlmfig plot: " << n << "\n";
-              for (const auto& s : set.skipped) std::cerr << "vlmfig plot: skipped " << s << "\n";
+              if (!o->quiet) {
+                for (const auto& n : set.notes) std::cerr << "vlmfig plot: " << n << "\n";
+                for (const auto& s : set.skipped) std::cerr << "vlmfig plot: skipped " << s << "\n";
+              }
               for (const auto& p : vlmfig::plot::write_plot_set(set, o->out)) std::cout << p.string() << "\n";
               return 0;
             } catch (const std::exception& e) {

@@ -385,6 +385,31 @@ PlotSet make_sweep_plots(const json& doc, const PlotOptions& opt) {
     return false;
   });
 
+  // A panel of one series per (h/b, flap) setting through its points in
+  // order of alpha (those `keep` admits) at (x_of, y_of), legend factored.
+  auto setting_panel = [&](const std::string& id, const std::string& title, const std::string& x_label,
+                           const std::string& y_label, auto x_of, auto y_of, auto keep) {
+    Panel p;
+    p.id = id;
+    p.title = title;
+    p.x_label = x_label;
+    p.y_label = y_label;
+    for (const auto& [key, idx] : settings) {
+      Series s;
+      s.id = setting_id(key);
+      s.label = setting_label(key);
+      for (std::size_t i : sorted_by_alpha(idx)) {
+        if (!keep(pts[i])) continue;
+        s.x.push_back(x_of(pts[i]));
+        s.y.push_back(y_of(pts[i]));
+      }
+      p.series.push_back(std::move(s));
+    }
+    factor_settings(p, settings);
+    return p;
+  };
+  const auto all = [](const Pt&) { return true; };
+
   // cl_alpha.svg and cm_cl.svg
   if (alpha_sweep) {
     Figure f;
@@ -397,22 +422,9 @@ PlotSet make_sweep_plots(const json& doc, const PlotOptions& opt) {
     };
     const Q qs[] = {{"CL", "CL (total)", &Pt::CL}, {"CL_potential", "CL_potential", &Pt::CLp}, {"CL_vortex", "CL_vortex", &Pt::CLv}};
     for (const Q& q : qs) {
-      Panel p;
-      p.id = q.id;
-      p.title = q.label;
-      p.x_label = "alpha (deg)";
-      p.y_label = q.label;
-      for (const auto& [key, idx] : settings) {
-        Series s;
-        s.id = setting_id(key);
-        s.label = setting_label(key);
-        for (std::size_t i : sorted_by_alpha(idx)) {
-          s.x.push_back(pts[i].alpha);
-          s.y.push_back(pts[i].*(q.field));
-        }
-        p.series.push_back(std::move(s));
-      }
-      factor_settings(p, settings);
+      Panel p = setting_panel(
+          q.id, q.label, "alpha (deg)", q.label, [](const Pt& t) { return t.alpha; },
+          [&](const Pt& t) { return t.*(q.field); }, all);
       if (std::string(q.id) == "CL")
         for (Series& s : experiment_overlay(doc, pts, opt, set.notes)) p.series.push_back(std::move(s));
       f.panels.push_back(std::move(p));
@@ -426,22 +438,9 @@ PlotSet make_sweep_plots(const json& doc, const PlotOptions& opt) {
 
     Figure m;
     m.title = title_of(opt, "pitching moment vs lift");
-    Panel p;
-    p.id = "CM_CL";
-    p.title = "CM vs CL";
-    p.x_label = "CL";
-    p.y_label = "CM (positive nose-up)";
-    for (const auto& [key, idx] : settings) {
-      Series s;
-      s.id = setting_id(key);
-      s.label = setting_label(key);
-      for (std::size_t i : sorted_by_alpha(idx)) {
-        s.x.push_back(pts[i].CL);
-        s.y.push_back(pts[i].CM);
-      }
-      p.series.push_back(std::move(s));
-    }
-    factor_settings(p, settings);
+    Panel p = setting_panel(
+        "CM_CL", "CM vs CL", "CL", "CM (positive nose-up)", [](const Pt& t) { return t.CL; },
+        [](const Pt& t) { return t.CM; }, all);
     m.panels.push_back(std::move(p));
     if (doc.contains("reference") && doc.at("reference").is_object()) {
       const json& r = doc.at("reference");
@@ -466,25 +465,10 @@ PlotSet make_sweep_plots(const json& doc, const PlotOptions& opt) {
       };
       const DragQ dq[] = {{"CL_CD", "CL vs CD (the result's edge model)", &Pt::CD},
                           {"CL_CDi_trefftz", "CL vs CDi_trefftz (attached flow)", &Pt::CDi_trefftz}};
-      for (const DragQ& q : dq) {
-        Panel pd;
-        pd.id = q.id;
-        pd.title = q.title;
-        pd.x_label = std::string(q.id).substr(3);
-        pd.y_label = "CL";
-        for (const auto& [key, idx] : settings) {
-          Series s;
-          s.id = setting_id(key);
-          s.label = setting_label(key);
-          for (std::size_t i : sorted_by_alpha(idx)) {
-            s.x.push_back(*(pts[i].*(q.field)));
-            s.y.push_back(pts[i].CL);
-          }
-          pd.series.push_back(std::move(s));
-        }
-        factor_settings(pd, settings);
-        d.panels.push_back(std::move(pd));
-      }
+      for (const DragQ& q : dq)
+        d.panels.push_back(setting_panel(
+            q.id, q.title, std::string(q.id).substr(3), "CL", [&](const Pt& t) { return *(t.*(q.field)); },
+            [](const Pt& t) { return t.CL; }, all));
       d.notes.push_back("CD = C_N sin a - C_T cos a of the forces in CL (a sharp edge's suction turned into vortex "
                         "lift normal to the plate; a round edge's kept as thrust); CDi_trefftz: the Trefftz-plane "
                         "induced drag of the attached flow; points in order of alpha");
@@ -495,30 +479,13 @@ PlotSet make_sweep_plots(const json& doc, const PlotOptions& opt) {
       Figure ld;
       ld.title = title_of(opt, "lift-to-drag ratio");
       ld.columns = 2;
-      std::size_t dropped = 0;
-      for (int which = 0; which < 2; ++which) {
-        Panel pl;
-        pl.id = which == 0 ? "LD_alpha" : "LD_CL";
-        pl.title = which == 0 ? "L/D = CL/CD vs alpha" : "L/D = CL/CD vs CL";
-        pl.x_label = which == 0 ? "alpha (deg)" : "CL";
-        pl.y_label = "L/D";
-        for (const auto& [key, idx] : settings) {
-          Series s;
-          s.id = setting_id(key);
-          s.label = setting_label(key);
-          for (std::size_t i : sorted_by_alpha(idx)) {
-            if (!(pts[i].CL > 0.0 && *pts[i].CD > 0.0)) {
-              if (which == 0) ++dropped;
-              continue;
-            }
-            s.x.push_back(which == 0 ? pts[i].alpha : pts[i].CL);
-            s.y.push_back(pts[i].CL / *pts[i].CD);
-          }
-          pl.series.push_back(std::move(s));
-        }
-        factor_settings(pl, settings);
-        ld.panels.push_back(std::move(pl));
-      }
+      const auto positive = [](const Pt& t) { return t.CL > 0.0 && *t.CD > 0.0; };
+      const auto lod = [](const Pt& t) { return t.CL / *t.CD; };
+      const std::size_t dropped = static_cast<std::size_t>(std::count_if(pts.begin(), pts.end(), [&](const Pt& t) { return !positive(t); }));
+      ld.panels.push_back(setting_panel(
+          "LD_alpha", "L/D = CL/CD vs alpha", "alpha (deg)", "L/D", [](const Pt& t) { return t.alpha; }, lod, positive));
+      ld.panels.push_back(setting_panel(
+          "LD_CL", "L/D = CL/CD vs CL", "CL", "L/D", [](const Pt& t) { return t.CL; }, lod, positive));
       ld.notes.push_back("CD as in drag_polar.svg (inviscid: no skin friction, so L/D is an upper bound)" +
                          (dropped ? "; " + std::to_string(dropped) + " point(s) with CL <= 0 or CD <= 0 left out"
                                   : std::string()));

@@ -516,6 +516,33 @@ std::vector<ValidationIssue> validate(const Case& c) {
           [&](double y) { return 1.0 + g.trailing_edge_extra(y); }, bad);
     }
   }
+  // alpha < 0 in ground effect: the apex (x = 0, z = 0 on every planform,
+  // camber and dihedral included) is c0 sin|alpha| below the root trailing
+  // edge, whose height h is given; its height above the ground is h + c0 sin
+  // alpha (analysis.cpp ground_images checks the lattice's points, whose
+  // first lies a quarter panel behind the apex, and the trailing edge).
+  if (planform_keys_ok && out.empty()) {
+    double span = 0.0;
+    try {
+      span = make_planform(p, c.model).span * p.root_chord;
+    } catch (const std::invalid_argument&) {
+      span = 0.0;  // refused by the analysis with its own message
+    }
+    for (std::size_t i = 0; span > 0.0 && i < c.flight.alpha_deg.size(); ++i) {
+      const double drop = -std::sin(c.flight.alpha_deg[i] * 3.14159265358979323846 / 180.0) * p.root_chord;
+      if (!(drop > 0.0)) continue;
+      for (std::size_t j = 0; j < c.flight.height_over_span.size(); ++j) {
+        const double hb = c.flight.height_over_span[j];
+        if (!std::isfinite(hb) || hb * span > drop) continue;
+        std::ostringstream m;
+        m.precision(6);
+        m << "at alpha = " << c.flight.alpha_deg[i] << " deg the apex is c0 sin|alpha| = " << drop
+          << " below the root trailing edge, whose height is h/b * b = " << hb * span
+          << ": the apex would be at or below the ground; the least h/b at this alpha is " << drop / span;
+        bad(idx("flight.height_over_span", j), num(hb), m.str());
+      }
+    }
+  }
 
   for (auto& issue : lifting_line_issues(c)) out.push_back(std::move(issue));  // [section], [model] method
 

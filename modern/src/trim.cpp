@@ -188,13 +188,23 @@ class Trimmer {
   }
 
   // Central differences about the trim point (one-sided next to the ground).
+  // The normal-force slope is also taken: the moment transfers with the
+  // body-axis normal force CN = CL cos a + CD sin a (loads.cpp: normal force
+  // times the arm to moment_x), so the point about which CM does not change
+  // with alpha is x_ref - c_ref CM_alpha / CN_alpha.
   void stability(TrimPoint& tp, double a, double d, const Loads& at) {
+    double dcn = 0.0;
+    const auto cn = [](const Loads& l, double alpha_deg) {
+      const double r = alpha_deg * 3.14159265358979323846 / 180.0;
+      return l.CL * std::cos(r) + l.CD * std::sin(r);
+    };
     const auto diff = [&](bool alpha, double h, double& dcl, double& dcm) {
       const Eval p = alpha ? eval(a + h, d) : eval(a, d + h);
       const Eval m = alpha ? eval(a - h, d) : eval(a, d - h);
       if (p.ok && m.ok) {
         dcl = (p.loads.CL - m.loads.CL) / (2 * h);
         dcm = (p.loads.CM - m.loads.CM) / (2 * h);
+        if (alpha) dcn = (cn(p.loads, a + h) - cn(m.loads, a - h)) / (2 * h);
         return;
       }
       const Eval& q = p.ok ? p : m;
@@ -204,13 +214,15 @@ class Trimmer {
       const double s = p.ok ? h : -h;
       dcl = (q.loads.CL - at.CL) / s;
       dcm = (q.loads.CM - at.CM) / s;
+      if (alpha) dcn = (cn(q.loads, a + s) - cn(at, a)) / s;
       tp.stability_one_sided = true;
     };
     diff(true, c_.derivatives.alpha_step_deg, tp.CL_alpha_per_deg, tp.CM_alpha_per_deg);
     diff(false, c_.derivatives.flap_step_deg, tp.CL_delta_per_deg, tp.CM_delta_per_deg);
     tp.dCM_dCL = tp.CM_alpha_per_deg / tp.CL_alpha_per_deg;
     const double cref = c_.reference.chord.value_or(c_.planform.root_chord);
-    tp.neutral_point_x = c_.reference.moment_x - tp.dCM_dCL * cref;
+    tp.CN_alpha_per_deg = dcn;
+    tp.neutral_point_x = c_.reference.moment_x - tp.CM_alpha_per_deg / dcn * cref;
     tp.static_margin_mac = (tp.neutral_point_x - c_.reference.moment_x) / mean_aerodynamic_chord(c_);
     tp.static_margin_root = (tp.neutral_point_x - c_.reference.moment_x) / c_.planform.root_chord;
   }
@@ -336,7 +348,8 @@ nlohmann::json trim_to_json(const TrimResult& r) {
                     {"flap_step_deg", r.flap_step_deg},
                     {"definition",
                      "at the trim point and height: dCM/dCL = CM_alpha / CL_alpha (delta fixed); neutral point x_np = "
-                     "moment_x - dCM/dCL * reference chord; static margin (x_np - moment_x) / chord, positive stable; "
+                     "moment_x - CM_alpha / CN_alpha * reference chord (CN = CL cos a + CD sin a, the force the moment "
+                     "transfers with: dCM/dalpha = 0 about x_np); static margin (x_np - moment_x) / chord, positive stable; "
                      "central differences (one-sided next to the ground)"}};
   j["lift_lost_definition"] = "CL at alpha_deg with the trim flap at 0 deg, minus target_CL";
   json pts = json::array();
@@ -354,6 +367,7 @@ nlohmann::json trim_to_json(const TrimResult& r) {
     o["lift_lost"] = p.untrimmed_touches_ground ? json(nullptr) : json(p.lift_lost);
     o["CL_alpha_per_deg"] = p.CL_alpha_per_deg;
     o["CM_alpha_per_deg"] = p.CM_alpha_per_deg;
+    o["CN_alpha_per_deg"] = p.CN_alpha_per_deg;
     o["dCM_dCL"] = p.dCM_dCL;
     o["neutral_point_x"] = p.neutral_point_x;
     o["static_margin_mac"] = p.static_margin_mac;
@@ -378,7 +392,7 @@ std::string write_trim_csv(const TrimResult& r) {
   trim_to_json(r);  // finiteness check
   std::ostringstream os;
   os << "height_over_span,alpha_deg,deflection_deg,CL,CM,CL_potential,CL_vortex,CL_untrimmed,CM_untrimmed,lift_lost,"
-        "CL_alpha_per_deg,CM_alpha_per_deg,dCM_dCL,neutral_point_x,static_margin_mac,static_margin_root_chord,"
+        "CL_alpha_per_deg,CM_alpha_per_deg,CN_alpha_per_deg,dCM_dCL,neutral_point_x,static_margin_mac,static_margin_root_chord,"
         "CL_delta_per_deg,CM_delta_per_deg,stability_one_sided,iterations,solves,converged\n";
   for (const TrimPoint& p : r.points) {
     const bool u = !p.untrimmed_touches_ground;
@@ -386,7 +400,7 @@ std::string write_trim_csv(const TrimResult& r) {
        << num(p.deflection_deg) << "," << num(p.CL) << "," << num(p.CM) << "," << num(p.CL_potential) << ","
        << num(p.CL_vortex) << "," << (u ? num(p.CL_untrimmed) : "") << "," << (u ? num(p.CM_untrimmed) : "") << ","
        << (u ? num(p.lift_lost) : "") << "," << num(p.CL_alpha_per_deg) << "," << num(p.CM_alpha_per_deg) << ","
-       << num(p.dCM_dCL) << "," << num(p.neutral_point_x) << "," << num(p.static_margin_mac) << ","
+       << num(p.CN_alpha_per_deg) << "," << num(p.dCM_dCL) << "," << num(p.neutral_point_x) << "," << num(p.static_margin_mac) << ","
        << num(p.static_margin_root) << "," << num(p.CL_delta_per_deg) << "," << num(p.CM_delta_per_deg) << ","
        << (p.stability_one_sided ? "true" : "false") << "," << p.iterations << "," << p.solves << ","
        << (p.converged ? "true" : "false") << "\n";
@@ -415,7 +429,7 @@ std::string write_trim_table(const TrimResult& r) {
     os << buf;
   }
   std::snprintf(buf, sizeof buf,
-                "stability at the trim point (per deg; x_np = moment_x - dCM/dCL * ref. chord; static margin "
+                "stability at the trim point (per deg; x_np = moment_x - CM_a/CN_a * ref. chord; static margin "
                 "(x_np - moment_x) on the MAC %.4f and the root chord %.4f, positive stable):\n",
                 r.mean_aerodynamic_chord, r.root_chord);
   os << buf;

@@ -161,7 +161,8 @@ std::vector<BadInput> table() {
   // by the sign of alpha).
   add("alpha < 0 in ground effect, apex below the ground",
       "[wake]\nmodel = \"flat\"\n[flight]\nalpha_deg = -5.0\nheight_over_span = 0.05\n",
-      {"flight.height_over_span = 0.05", "at or below the ground at alpha = -5 deg", "the minimum h/b"});
+      {"flight.height_over_span[0] = 0.05", "at alpha = -5 deg the apex", "at or below the ground",
+       "the least h/b at this alpha is 0.119"});
   add("alpha < 0 in ground effect, legacy variant",
       "[model]\nvariant = \"legacy\"\n[flight]\nalpha_deg = -5.0\nheight_over_span = 0.5\n",
       {"flight.alpha_deg[0] = -5", "must be > 0 in ground effect"});

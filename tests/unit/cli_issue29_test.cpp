@@ -59,10 +59,10 @@ TEST(CliIssue29, FlappingTakesTheCommonOptions) {
   std::size_t rows = 0;
   while (std::getline(in, line)) {
     const double cl = std::stod(line.substr(line.find(',') + 1));
-    EXPECT_EQ(cl, j.at("steps").at(rows).at("CL").get<double>());
+    EXPECT_EQ(cl, j.at("time_steps_data").at(rows).at("CL").get<double>());
     ++rows;
   }
-  EXPECT_EQ(rows, j.at("steps").size());
+  EXPECT_EQ(rows, j.at("time_steps_data").size());
   const auto table = run_sh(kCli + " flapping " + q(c) + " --format table", dir());
   ASSERT_EQ(table.status, 0);
   EXPECT_NE(table.out.find("ideal propulsive efficiency"), std::string::npos);

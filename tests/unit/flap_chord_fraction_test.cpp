@@ -90,10 +90,11 @@ TEST(FlapChordFraction, LeadingEdgeFlapAndOtherPlanforms) {
     const double y = k == 0 ? 0.5 : 1.5;
     EXPECT_NEAR(t.flaps[0].hinge[k][0], y * std::tan(std::numbers::pi / 6) + 0.75 * (1.0 - 0.25 * y), kHingeTol);
   }
-  // Elliptic (span 4, root 1): c = sqrt(1 - (y/2)^2), x_LE = (1 - c) / 4; exact at the ends.
+  // Elliptic (span 4, root 1): c = sqrt(1 - (y/2)^2), x_LE = (1 - c) / 4;
+  // exact at the ends (y = 0 and y = 0.5 * 2 = 1).
   const Case e = parse_case("[planform]\nshape = \"elliptic\"\nspan = 4.0\n[[flaps]]\nchord_fraction = 0.8\n"
                             "span_fraction = [0.0, 0.5]\ndeflection_deg = 5.0\n");
-  const double c1 = std::sqrt(1.0 - 0.25 * 0.25);
+  const double c1 = std::sqrt(1.0 - 0.5 * 0.5);
   EXPECT_NEAR(e.flaps[0].hinge[1][0], (1.0 - c1) / 4.0 + 0.8 * c1, kHingeTol);
   EXPECT_NEAR(e.flaps[0].hinge[0][0], 0.8, kHingeTol);
   // A root chord of 2 scales the hinge (case units).

@@ -1,7 +1,9 @@
 // Negative alpha in ground effect (issue 29, item 9): the reference variant
 // takes it while every point of the wing is above the ground; the refusal
 // below that names the least h/b, which for a flat delta at alpha < 0 is the
-// apex's: c0 sin|alpha| / b.
+// apex's: c0 sin|alpha| / b (case.cpp validate; the lattice's first points
+// lie a quarter panel behind the apex, so the analysis's check of the
+// lattice alone would let the apex below the ground).
 #include <cmath>
 #include <numbers>
 
@@ -33,15 +35,17 @@ TEST(GroundNegativeAlpha, ApexBelowTheGroundIsRefusedWithTheApexHeight) {
   // alpha -8: the apex needs h >= c0 sin 8 deg, h/b >= 0.1392 / 0.9326 = 0.149.
   const double need = std::sin(8.0 * std::numbers::pi / 180.0) / kSpan;
   try {
-    analyze(io::parse_case(delta65(-8.0, 0.1)));
+    io::parse_case(delta65(-8.0, 0.1));
     FAIL() << "no refusal";
-  } catch (const InputError& e) {
+  } catch (const io::CaseError& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find("at or below the ground at alpha = -8 deg"), std::string::npos) << m;
-    const std::size_t at = m.find("minimum h/b for this planform, flaps and alpha is ");
+    EXPECT_EQ(e.key(), "flight.height_over_span[0]");
+    EXPECT_NE(m.find("at alpha = -8 deg the apex is c0 sin|alpha|"), std::string::npos) << m;
+    const std::string least = "the least h/b at this alpha is ";
+    const std::size_t at = m.find(least);
     ASSERT_NE(at, std::string::npos) << m;
     // The message prints 6 significant digits: 1e-5 relative.
-    EXPECT_NEAR(std::stod(m.substr(at + 50)), need, 1e-5 * need) << m;
+    EXPECT_NEAR(std::stod(m.substr(at + least.size())), need, 1e-5 * need) << m;
   }
   // Above the apex height it is computed.
   EXPECT_NO_THROW(analyze(io::parse_case(delta65(-8.0, need * 1.3))));  // clearance 0.04 c0: resolved by 8 panels

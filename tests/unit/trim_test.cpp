@@ -281,16 +281,19 @@ TEST(TrimStability, DerivativesNeutralPointAndMarginAgreeWithIndependentRuns) {
     EXPECT_NEAR(p.CL_delta_per_deg, cld, 2e-3 * std::abs(cld));
     EXPECT_NEAR(p.CM_delta_per_deg, cmd, 2e-3 * std::abs(cmd));
     EXPECT_FALSE(p.stability_one_sided);
-    // Neutral point: the moment about it does not change with CL (to the
+    // Neutral point: the moment about it does not change with alpha (to the
     // same truncation error, times the lever of dCM/dCL ~ 0.05).
     vlmfig::Case about_np = c;
     about_np.reference.moment_x = p.neutral_point_x;
     const auto [cla2, cma2] = independent_slope(about_np, p, true, 0.25);
-    EXPECT_LT(std::abs(cma2 / cla2), 2e-4) << "dCM/dCL about the neutral point";
+    EXPECT_LT(std::abs(cma2 / cla2), 2e-4) << "dCM/dalpha / dCL/dalpha about the neutral point";
     // Static margins: the same length on the two chords (root chord 1, MAC 2/3).
     EXPECT_NEAR(p.static_margin_root, p.neutral_point_x - 0.62, 1e-12);
     EXPECT_NEAR(p.static_margin_mac, p.static_margin_root * 1.5, 1e-12);
-    EXPECT_NEAR(p.dCM_dCL, -p.static_margin_root, 1e-12);  // reference chord = root chord
+    // Reference chord = root chord: the margin is -CM_alpha / CN_alpha, and
+    // dCM/dCL = CM_alpha / CL_alpha (one rounding each).
+    EXPECT_NEAR(p.static_margin_root, -p.CM_alpha_per_deg / p.CN_alpha_per_deg, 1e-12);
+    EXPECT_NEAR(p.dCM_dCL, p.CM_alpha_per_deg / p.CL_alpha_per_deg, 1e-12);
   }
   // All three output formats carry the stability numbers.
   EXPECT_NE(vlmfig::write_trim_json(r).find("\"static_margin_mac\""), std::string::npos);

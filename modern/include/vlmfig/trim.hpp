@@ -18,8 +18,9 @@
 // trimming costs lift, e.g. a trailing-edge-up elevon).
 //
 // Stability at the trim point (TrimPoint): dCL/dalpha, dCM/dalpha,
-// dCM/dCL = CM_alpha / CL_alpha, the neutral point x_np = x_ref - c_ref dCM/dCL
-// (where dCM/dCL about it is zero: CM(x) = CM(x_ref) + CL (x - x_ref) / c_ref),
+// dCM/dCL = CM_alpha / CL_alpha, the neutral point x_np = x_ref - c_ref
+// CM_alpha / CN_alpha (where dCM/dalpha about it is zero: CM(x) = CM(x_ref) +
+// CN (x - x_ref) / c_ref, CN = CL cos a + CD sin a the normal force),
 // the static margin (x_np - x_ref) on the mean aerodynamic chord and on the
 // root chord (positive: stable), and the flap's dCL/ddelta, dCM/ddelta.
 //
@@ -74,8 +75,12 @@ struct TrimPoint {
   // side. Per degree; CM about the moment reference on the reference chord.
   double CL_alpha_per_deg = 0.0, CM_alpha_per_deg = 0.0;
   double CL_delta_per_deg = 0.0, CM_delta_per_deg = 0.0;  // the trim flap's control power
+  double CN_alpha_per_deg = 0.0;  // of the body-axis normal force CL cos a + CD sin a
   double dCM_dCL = 0.0;           // CM_alpha / CL_alpha (delta fixed)
-  double neutral_point_x = 0.0;   // moment_x - dCM_dCL * reference chord (case units)
+  // moment_x - CM_alpha / CN_alpha * reference chord (case units): dCM/dalpha
+  // = 0 about it, as the moment transfers with the normal force; -dCM_dCL
+  // differs from its margin by CL_alpha / CN_alpha (a few per cent at 10-20 deg).
+  double neutral_point_x = 0.0;
   double static_margin_mac = 0.0;   // (neutral_point_x - moment_x) / mean aerodynamic chord
   double static_margin_root = 0.0;  // (neutral_point_x - moment_x) / root chord
   bool stability_one_sided = false;  // a difference was one-sided (ground)

@@ -21,7 +21,7 @@ for c in "$root"/examples/*.toml "$root/docs/tutorial/cases/elevon_effectiveness
   "$v" run "$c" --quiet --format json -o "$work/$n.json" --plot "$work/$n" 2>"$work/$n.err" ||
     { cat "$work/$n.err" >&2; echo "run_plot_check: vlmfig run $c failed" >&2; exit 1; }
 done
-"$v" plot "$work/elevon_ground_review.json" --select h/b=0.1,free --select delta=-5,10 --out "$work/select" >/dev/null 2>&1
+"$v" plot "$work/elevon_ground_review.json" --select h/b=0.15,free --select delta=-5,10 --out "$work/select" >/dev/null 2>&1
 "$v" trim "$root/docs/tutorial/cases/elevon_trim.toml" --cl 0.5 --height-over-span 0.1 0.3 free \
   --flap trailing --format table -o "$work/trim.txt" --svg "$work/trim.svg"
 "$v" converge "$root/examples/ground_effect_sweep.toml" --lattices 4x4,6x6,8x8 -o "$work/converge.txt" \

@@ -1,4 +1,4 @@
-// vlmfig plot RESULT.json [--out DIR] [--data-root DIR] [--case CASE.toml]
+// vlmfig plot RESULT.json [--out DIR] [--data-root DIR] [--case CASE.toml] [--select KEY=V,...]...
 //   SVG plots of a sweep (plot/sweep_plots.hpp, docs/views.md);
 //   exit 0 written, 1 failed, 2 bad input or unwritable --out.
 #include <iostream>
@@ -16,6 +16,8 @@ namespace {
 
 struct PlotArgs {
   std::string result_file, out = "plots", data_root, case_file;
+  std::vector<std::string> select;
+  bool quiet = false;
 };
 
 std::pair<CLI::App*, Runner> add_plot(CLI::App& app, const Context& ctx) {
@@ -23,12 +25,16 @@ std::pair<CLI::App*, Runner> add_plot(CLI::App& app, const Context& ctx) {
   CLI::App* plot = app.add_subcommand(
       "plot", "SVG plots of a result: cl_alpha, cm_cl, ground_effect, control_derivatives (docs/views.md)");
   plot->add_option("result", o->result_file, "vlmfig-result/1 JSON file (vlmfig run --format json)")->required();
-  plot->add_option("--out", o->out, "output directory (created if needed)")->capture_default_str();
+  plot->add_option("-o,--out", o->out, "output directory (created if needed)")->capture_default_str();
+  plot->add_flag("--quiet", o->quiet, "no notes and no 'skipped' lines on stderr (errors still)");
   plot->add_option("--data-root", o->data_root,
                    "repository root holding validation_data/ for experimental overlays (default: found from the "
                    "current directory, then from this executable)");
   plot->add_option("--case", o->case_file,
                    "the case file of the result (TOML): enables the planform-shape check of the overlays");
+  plot->add_option("--select", o->select,
+                   "plot a subset: KEY=V[,V...] with KEY alpha, h/b (value free for free air), delta (every flap) "
+                   "or delta#N (flap N); repeat to combine (e.g. --select h/b=0.1 --select delta=-5)");
   const std::filesystem::path self = ctx.self;
   return {plot, [o, self] {
             try {
@@ -39,6 +45,7 @@ std::pair<CLI::App*, Runner> add_plot(CLI::App& app, const Context& ctx) {
             }
             nlohmann::json doc;
             vlmfig::plot::PlotOptions po;
+            po.select = o->select;
             try {
               doc = vlmfig::io::read_result_file(o->result_file);
               if (!o->case_file.empty()) po.shape = vlmfig::plot::planform_shape(vlmfig::io::read_case_file(o->case_file));
@@ -59,8 +66,10 @@ std::pair<CLI::App*, Runner> add_plot(CLI::App& app, const Context& ctx) {
                            : std::filesystem::path(o->result_file).filename().string();
             try {
               const auto set = vlmfig::plot::make_sweep_plots(doc, po);
-              for (const auto& n : set.notes) std::cerr << "vlmfig plot: " << n << "\n";
-              for (const auto& s : set.skipped) std::cerr << "vlmfig plot: skipped " << s << "\n";
+              if (!o->quiet) {
+                for (const auto& n : set.notes) std::cerr << "vlmfig plot: " << n << "\n";
+                for (const auto& s : set.skipped) std::cerr << "vlmfig plot: skipped " << s << "\n";
+              }
               for (const auto& p : vlmfig::plot::write_plot_set(set, o->out)) std::cout << p.string() << "\n";
               return 0;
             } catch (const std::exception& e) {

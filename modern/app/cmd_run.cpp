@@ -269,17 +269,18 @@ std::pair<CLI::App*, Runner> add_run(CLI::App& app, const Context& ctx) {
             return guarded(o->case_file, [&] {
               using vlmfig::io::SweepError;
               std::string case_bytes;  // read once: a piped case has its bytes only once
-              // --variant: the preset, then the case's own [model] switches (validated after both).
-              vlmfig::Case c = vlmfig::io::read_case_file(o->case_file, &case_bytes, variant_override(o->variant));
-              if (!o->method.empty()) {
-                c.method = o->method == "lifting-line" ? vlmfig::Method::lifting_line : vlmfig::Method::vortex_lattice;
-                vlmfig::io::check_case(c);
-              }
+              // --variant: the preset, then the case's own [model] switches (validated after both);
+              // --method replaces [model] method.
+              std::optional<vlmfig::Method> method;
+              if (!o->method.empty())
+                method = o->method == "lifting-line" ? vlmfig::Method::lifting_line : vlmfig::Method::vortex_lattice;
+              vlmfig::Case c =
+                  vlmfig::io::read_case_file(o->case_file, &case_bytes, variant_override(o->variant), method);
               if (c.method == vlmfig::Method::lifting_line && o->solver == "fortran")
                 throw SweepError("--solver fortran runs the 1990 vortex lattice only, not [model] method = "
                                  "\"lifting_line\"");
               if (!o->quiet)
-                for (const auto& w : vlmfig::lifting_line_warnings(c)) std::cerr << "vlmfig: warning: " << w << "\n";
+                for (const auto& w : method_warnings(c)) std::cerr << "vlmfig: warning: " << w << "\n";
               const bool to_file = !o->output.empty() && o->output != "-";
               std::optional<vlmfig::io::ShardSpec> shard;
               if (!o->shard.empty()) shard = vlmfig::io::parse_shard(o->shard);

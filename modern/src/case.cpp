@@ -419,8 +419,11 @@ std::vector<ValidationIssue> validate(const Case& c) {
     const double a = c.flight.alpha_deg[i];
     // The suction analogy divides by sin(alpha) (Kp, Kv) and the ground
     // image by sin(alpha) (SECDIS): alpha = 0 is outside the 1990 method.
-    // model.zero_alpha_limits (Q2) removes both divisions; the wing must
-    // still be above the ground (alpha >= 0 with the height at the root TE).
+    // model.zero_alpha_limits (Q2) removes both divisions; with the exact
+    // ground image any alpha is then taken in ground effect, and the
+    // analysis refuses a point whose wing (apex, tips, flaps) would touch
+    // the ground, naming the least h/b (analysis.cpp ground_images): at
+    // alpha < 0 the apex is c0 sin|alpha| below the root trailing edge.
     const bool zero_ok = c.model.zero_alpha_limits;
     const bool ground_zero_ok = zero_ok && c.model.exact_ground_image;
     if (!finite(a) || !(std::fabs(a) < 90.0))
@@ -430,10 +433,10 @@ std::vector<ValidationIssue> validate(const Case& c) {
           "must be nonzero in the legacy variant (the 1990 Kp, Kv divide by sin alpha; the reference variant takes 0)");
     else if (std::any_of(c.flight.height_over_span.begin(), c.flight.height_over_span.end(),
                          [](double h) { return std::isfinite(h); }) &&
-             !(a > 0.0) && !(a == 0.0 && ground_zero_ok))
+             !(a > 0.0) && !ground_zero_ok)
       bad(idx("flight.alpha_deg", i), num(a),
-          ground_zero_ok ? "must be >= 0 in ground effect (the apex must stay above the ground)"
-                         : "must be > 0 in ground effect (the ground image divides h by sin alpha)");
+          "must be > 0 in ground effect with this [model] (the 1990 ground image divides h by sin alpha; the "
+          "reference variant's exact image takes alpha <= 0 while the wing stays above the ground)");
   }
   for (std::size_t i = 0; i < c.flight.height_over_span.size(); ++i) {
     const double h = c.flight.height_over_span[i];
@@ -512,6 +515,33 @@ std::vector<ValidationIssue> validate(const Case& c) {
       check_flap_hinges(
           c, g.semi_span, [&](double y) { return g.x_leading_edge(y); },
           [&](double y) { return 1.0 + g.trailing_edge_extra(y); }, bad);
+    }
+  }
+  // alpha < 0 in ground effect: the apex (x = 0, z = 0 on every planform,
+  // camber and dihedral included) is c0 sin|alpha| below the root trailing
+  // edge, whose height h is given; its height above the ground is h + c0 sin
+  // alpha (analysis.cpp ground_images checks the lattice's points, whose
+  // first lies a quarter panel behind the apex, and the trailing edge).
+  if (planform_keys_ok && out.empty()) {
+    double span = 0.0;
+    try {
+      span = make_planform(p, c.model).span * p.root_chord;
+    } catch (const std::invalid_argument&) {
+      span = 0.0;  // refused by the analysis with its own message
+    }
+    for (std::size_t i = 0; span > 0.0 && i < c.flight.alpha_deg.size(); ++i) {
+      const double drop = -std::sin(c.flight.alpha_deg[i] * 3.14159265358979323846 / 180.0) * p.root_chord;
+      if (!(drop > 0.0)) continue;
+      for (std::size_t j = 0; j < c.flight.height_over_span.size(); ++j) {
+        const double hb = c.flight.height_over_span[j];
+        if (!std::isfinite(hb) || hb * span > drop) continue;
+        std::ostringstream m;
+        m.precision(6);
+        m << "at alpha = " << c.flight.alpha_deg[i] << " deg the apex is c0 sin|alpha| = " << drop
+          << " below the root trailing edge, whose height is h/b * b = " << hb * span
+          << ": the apex would be at or below the ground; the least h/b at this alpha is " << drop / span;
+        bad(idx("flight.height_over_span", j), num(hb), m.str());
+      }
     }
   }
 

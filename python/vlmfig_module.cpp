@@ -268,8 +268,8 @@ py::dict result_arrays(const vlmfig::Result& r, std::size_t nflaps) {
   // = 0: alpha 0 of an uncambered wing), where the point list has None.
   std::vector<double> cd(n), cdi(n), cdt(n), lod(n), eff(n), clvs(n), kvse(n);
   std::vector<std::vector<double>> flaps(n);
-  bool have_da = n > 0, have_dd = n > 0 && nflaps > 0;
-  std::vector<double> dcla(n), dcma(n);
+  bool have_da = n > 0, have_dd = n > 0 && nflaps > 0, have_dq = n > 0;
+  std::vector<double> dcla(n), dcma(n), dclq(n), dcmq(n);
   std::vector<std::vector<double>> dcld(n), dcmd(n);
   for (std::size_t i = 0; i < n; ++i) {
     const vlmfig::PointResult& p = r.points[i];
@@ -312,6 +312,12 @@ py::dict result_arrays(const vlmfig::Result& r, std::size_t nflaps) {
     } else {
       have_dd = false;
     }
+    if (d && d->dCL_dqhat && d->dCM_dqhat) {  // [derivatives] pitch_rate
+      dclq[i] = *d->dCL_dqhat;
+      dcmq[i] = *d->dCM_dqhat;
+    } else {
+      have_dq = false;
+    }
   }
   auto bool_array = [](const std::vector<bool>& v) {
     py::array_t<bool> a(static_cast<py::ssize_t>(v.size()));
@@ -352,6 +358,10 @@ py::dict result_arrays(const vlmfig::Result& r, std::size_t nflaps) {
   if (have_dd) {
     a["dCL_ddelta_per_deg"] = matrix_array(dcld, nflaps);
     a["dCM_ddelta_per_deg"] = matrix_array(dcmd, nflaps);
+  }
+  if (have_dq) {
+    a["dCL_dqhat"] = vector_array(dclq);
+    a["dCM_dqhat"] = vector_array(dcmq);
   }
   return a;
 }

@@ -28,7 +28,7 @@ std::pair<CLI::App*, Runner> add_converge(CLI::App& app, const Context&) {
       "converge", "lattice-convergence study: coefficients and derivatives per lattice, Richardson limit, GCI");
   cmd->footer(
       "Each lattice overrides [lattice] chordwise x spanwise only; [derivatives] alpha (and flaps, if any) are "
-      "switched on. h = 1/sqrt(panels); observed order from the three finest lattices; Roache's GCI with safety "
+      "switched on, pitch_rate as the case has it (dCL_dqhat, dCM_dqhat). h = 1/sqrt(panels); observed order from the three finest lattices; Roache's GCI with safety "
       "factor 1.25 (3.0 and an assumed first order with two lattices); 'in the asymptotic range' needs four "
       "lattices: |GCI_32/(r^p GCI_21) - 1| <= 0.25. Exit codes: 0 done; 2 bad input or unwritable output; 1 failed.");
   cmd->add_option("case", o->case_file, "case file (TOML)")->required();

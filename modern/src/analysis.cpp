@@ -16,6 +16,7 @@
 
 #include "vlmfig/images.hpp"
 #include "vlmfig/influence.hpp"
+#include "vlmfig/pitch_rate.hpp"
 #include "vlmfig/solver.hpp"
 #include "vlmfig/suction.hpp"
 
@@ -202,7 +203,9 @@ class PointPipeline {
   PointPipeline(const Case& c, const OperatingPoint& op, FactorizationCache* cache, PointSolution& s)
       : c_(c), op_(op), m_(c.model), s_(s), g_(s.planform), lat_(s.lattice), times_(s.times),
         alpha_((kPi / 180.0) * op.alpha_deg), di_(s.planform.dihedral_rad),
-        images_(ground_images(op, s.planform, s.lattice, alpha_, c.model)), closure_(wake_closure(c, alpha_)),
+        // The ground is inclined at alpha + gamma ([flight] flight_path_deg).
+        images_(ground_images(op, s.planform, s.lattice, ground_inclination_rad(c, alpha_), c.model)),
+        closure_(wake_closure(c, alpha_)), rotation_(pitch_rotation(c, op.pitch_rate_qhat)),
         // NCMAX: the listing's 19 = 2 * 10 - 1; a flat wake stops at NCOUNT = 2.
         ncmax_(c.wake.model == WakeModel::flat ? 2 : 2 * wake_max_iterations(c) - 1),
         // COD = (PI/180.0)*.01 with a default-REAL literal.
@@ -240,6 +243,7 @@ class PointPipeline {
     // spanwise part a swept hinge gives them): b = -V_inf . n, which is
     // sin(alpha - DELTS) cos(DI) for the listing's normal.
     rhs_ = lat_.normal.empty() ? right_hand_side(slopes_, alpha_, di_) : normal_rhs(alpha_);
+    if (rotation_.active()) add_rotation_rhs(rhs_, lat_, slopes_, di_, rotation_);  // pitch_rate.hpp
     // Reference tracing (Model::wake_traced_node_to_node): arc-length steps,
     // ground safeguard, full steps (TraceOptions::relaxation = 1).
     trace_.arc_length = m_.wake_traced_node_to_node;
@@ -309,8 +313,12 @@ class PointPipeline {
     if (near_field()) w.solved_wake = s_.wake;
     {
       PhaseTimer t(times_.wake_update_s);
-      w.converged = relaxer_.pass(s_.wake, w.vel, alpha_, m_.wake_traced_node_to_node, check, w.max_angle,
-                                  m_.wake_convergence_all_nodes, trace_);
+      // A pitching wing's wake leaves along the relative velocity
+      // (pitch_rate.hpp); the loads keep the induced velocities alone.
+      StationVelocities rotating;
+      if (rotation_.active()) add_rotation_to_stations(rotating = w.vel, s_.wake, rotation_);
+      w.converged = relaxer_.pass(s_.wake, rotation_.active() ? rotating : w.vel, alpha_, m_.wake_traced_node_to_node,
+                                  check, w.max_angle, m_.wake_convergence_all_nodes, trace_);
     }
     // No automatic under-relaxation: with the vortex core the full step
     // converges; relaxing (positions or directions) was measured to slow
@@ -336,9 +344,14 @@ class PointPipeline {
     MomentReference ref{c_.reference.moment_x / cr, c_.reference.chord.value_or(cr) / cr};
     {
       PhaseTimer t(times_.loads_s);
+      // The force's velocity relative to the bound vortex: + the rotation's.
+      std::vector<Vec3> force_velocity;
+      if (rotation_.active() && m_.potential_force_near_field)
+        add_rotation_velocity(force_velocity = nf.bound_velocity, nf.le_points, rotation_);
       s_.loads = compute_loads(lat_, g_, s_.gamma, wi, alpha_, ref, m_, unit ? &*unit : nullptr,
-                               m_.potential_force_near_field ? std::span<const Vec3>(nf.bound_velocity)
-                                                             : std::span<const Vec3>());
+                               !m_.potential_force_near_field ? std::span<const Vec3>()
+                               : rotation_.active()           ? std::span<const Vec3>(force_velocity)
+                                                              : std::span<const Vec3>(nf.bound_velocity));
     }
     edge_force_stage(w, unit ? &*unit : nullptr, ref);
     s_.wake_record = {c_.wake.model, ncount / 2, w.converged, residual_deg(w), relaxer_.ground_safeguard_nodes()};
@@ -366,6 +379,7 @@ class PointPipeline {
       const std::vector<int> none(pts.size(), -1);
       const Wake& wake = near_field() ? w.solved_wake : s_.wake;
       side_velocity = induced(wake, s_.gamma, pts, none);
+      if (rotation_.active()) add_rotation_velocity(side_velocity, pts, rotation_);
       if (unit) unit_side_velocity = induced(wake, unit->gamma, pts, none);
     }
     in.side_edge_velocity = side_velocity;
@@ -482,6 +496,7 @@ class PointPipeline {
   const double alpha_, di_;
   const ImageSet images_;
   const WakeClosure closure_;
+  const PitchRotation rotation_;  // [derivatives] pitch_rate's solves (pitch_rate.hpp)
   const int ncmax_;
   WakeRelaxer relaxer_;
   FactorizationCache* const cache_;
@@ -576,6 +591,18 @@ Derivatives point_derivatives(const Case& c, const OperatingPoint& op, Factoriza
       d.dCM_ddelta_per_deg.push_back(dcm);
     }
   }
+  if (c.derivatives.pitch_rate) {
+    // Per unit qhat (AVL's CLq, Cmq): the loads are smooth in qhat, the
+    // central difference's error O(step^2) (pitch_rate.hpp).
+    const double h = c.derivatives.pitch_rate_step;
+    OperatingPoint lo = op, hi = op;
+    lo.pitch_rate_qhat -= h;
+    hi.pitch_rate_qhat += h;
+    const auto [dcl, dcm] = central_difference(
+        c, lo, hi, h, cache, " (at the pitch rate qhat = -/+ [derivatives] pitch_rate_step)");
+    d.dCL_dqhat = dcl;
+    d.dCM_dqhat = dcm;
+  }
   return d;
 }
 
@@ -611,7 +638,7 @@ Result analyze(const Case& c, const AnalysisHooks& hooks) {
     pr.loads = s.loads;
     pr.wake = s.wake_record;
     pr.rcond = s.rcond;
-    if (c.derivatives.alpha || c.derivatives.flaps) pr.derivatives = point_derivatives(c, op, cache);
+    if (c.derivatives.alpha || c.derivatives.flaps || c.derivatives.pitch_rate) pr.derivatives = point_derivatives(c, op, cache);
     if (hooks.on_point) hooks.on_point(pr);
     r.points.push_back(std::move(pr));
   }

@@ -2,6 +2,7 @@
 #include "vlmfig/case.hpp"
 
 #include "vlmfig/lifting_line.hpp"
+#include "vlmfig/pitch_rate.hpp"
 #include "vlmfig/planform.hpp"
 #include "vlmfig/surface.hpp"
 
@@ -429,11 +430,16 @@ std::vector<ValidationIssue> validate(const Case& c) {
           "must be nonzero in the legacy variant (the 1990 Kp, Kv divide by sin alpha; the reference variant takes 0)");
     else if (std::any_of(c.flight.height_over_span.begin(), c.flight.height_over_span.end(),
                          [](double h) { return std::isfinite(h); }) &&
-             !(a > 0.0) && !(a == 0.0 && ground_zero_ok))
+             !(a + c.flight.flight_path_deg > 0.0) && !(a + c.flight.flight_path_deg == 0.0 && ground_zero_ok))
       bad(idx("flight.alpha_deg", i), num(a),
-          ground_zero_ok ? "must be >= 0 in ground effect (the apex must stay above the ground)"
-                         : "must be > 0 in ground effect (the ground image divides h by sin alpha)");
+          c.flight.flight_path_deg != 0.0
+              ? "plus flight.flight_path_deg = " + num(c.flight.flight_path_deg) +
+                    " (the pitch attitude to the ground) must be >= 0 in ground effect (the apex must stay above "
+                    "the ground)"
+          : ground_zero_ok ? "must be >= 0 in ground effect (the apex must stay above the ground)"
+                           : "must be > 0 in ground effect (the ground image divides h by sin alpha)");
   }
+  validate_motion(c, bad);
   for (std::size_t i = 0; i < c.flight.height_over_span.size(); ++i) {
     const double h = c.flight.height_over_span[i];
     if (std::isnan(h) || !(h > 0.0))

@@ -275,6 +275,10 @@ ConvergenceStudy converge(const Case& base, std::vector<LatticeSize> lattices) {
         col("dCM_ddelta" + i).push_back(f < d.dCM_ddelta_per_deg.size() ? std::optional<double>(d.dCM_ddelta_per_deg[f])
                                                                          : std::nullopt);
       }
+      if (base.derivatives.pitch_rate) {  // the case's own request (the legacy variant has none)
+        col("dCL_dqhat").push_back(d.dCL_dqhat);
+        col("dCM_dqhat").push_back(d.dCM_dqhat);
+      }
     }
     for (const auto& [name, vals] : cols) {
       const bool all = std::all_of(vals.begin(), vals.end(), [](const auto& v) { return v && std::isfinite(*v); });

@@ -51,6 +51,9 @@ struct Derivatives {
   std::optional<double> dCM_dalpha_per_deg;
   std::vector<double> dCL_ddelta_per_deg;  // one per flap
   std::vector<double> dCM_ddelta_per_deg;
+  // Per unit qhat = q c_ref / (2 V) ([derivatives] pitch_rate; AVL's CLq, Cmq).
+  std::optional<double> dCL_dqhat;
+  std::optional<double> dCM_dqhat;
 };
 
 struct PointResult {

@@ -88,6 +88,13 @@ struct WakeOptions {
 struct FlightOptions {
   std::vector<double> alpha_deg{24.0};
   std::vector<double> height_over_span;  // empty: free air
+  // Flight-path angle gamma (positive climbing; a descent is negative), the
+  // quasi-steady sink rate hdot/V = sin(gamma): the ground is inclined at
+  // theta = alpha + gamma to the chord, not at alpha, so the wake, which
+  // leaves along the free stream, leaves along the flight path relative to
+  // the ground (a descending wing's wake lies above its own path), and the
+  // image follows the ground (docs/pitch-rate.md). No effect in free air.
+  double flight_path_deg = 0.0;
 };
 
 struct ReferenceOptions {
@@ -100,6 +107,12 @@ struct DerivativeOptions {
   double alpha_step_deg = 0.5;
   bool flaps = false;
   double flap_step_deg = 0.5;
+  // dCL/dqhat, dCM/dqhat per unit qhat = q c_ref / (2 V) (AVL's CLq, Cmq),
+  // the rotation about (x = [reference] moment_x, z = 0) by the central
+  // difference of the solves at qhat = -/+ pitch_rate_step (reference
+  // variant only; docs/pitch-rate.md).
+  bool pitch_rate = false;
+  double pitch_rate_step = 0.01;
 };
 
 // [model] method: the engine. vortex_lattice is the VLM-FIG lattice;
@@ -161,6 +174,10 @@ struct OperatingPoint {
   double alpha_deg = 0.0;
   std::optional<double> height_over_span;
   std::vector<double> flap_deflections_deg;  // one per Case::flaps entry
+  // Quasi-steady pitch rate qhat = q c_ref / (2 V), nose-up positive, about
+  // (x = [reference] moment_x, z = 0): only the pitch-rate derivatives set it
+  // (pitch_rate.hpp); a sweep's points have 0.
+  double pitch_rate_qhat = 0.0;
 };
 
 struct ValidationIssue {

@@ -267,11 +267,12 @@ std::vector<double> get_heights(const toml::node& n, const std::string& key) {
 
 void read_flight(const toml::table& t, FlightOptions& f) {
   const std::string s = "flight";
-  check_keys(t, s, {"alpha_deg", "height_over_span"});
+  check_keys(t, s, {"alpha_deg", "height_over_span", "flight_path_deg"});
   for (auto&& [k, v] : t) {
     const std::string key = join(s, k.str());
     if (k == "alpha_deg") f.alpha_deg = get_numbers(v, key);
     else if (k == "height_over_span") f.height_over_span = get_heights(v, key);
+    else if (k == "flight_path_deg") f.flight_path_deg = get_number(v, key);
   }
 }
 
@@ -287,13 +288,15 @@ void read_reference(const toml::table& t, ReferenceOptions& r) {
 
 void read_derivatives(const toml::table& t, DerivativeOptions& d) {
   const std::string s = "derivatives";
-  check_keys(t, s, {"alpha", "alpha_step_deg", "flaps", "flap_step_deg"});
+  check_keys(t, s, {"alpha", "alpha_step_deg", "flaps", "flap_step_deg", "pitch_rate", "pitch_rate_step"});
   for (auto&& [k, v] : t) {
     const std::string key = join(s, k.str());
     if (k == "alpha") d.alpha = get_bool(v, key);
     else if (k == "alpha_step_deg") d.alpha_step_deg = get_number(v, key);
     else if (k == "flaps") d.flaps = get_bool(v, key);
     else if (k == "flap_step_deg") d.flap_step_deg = get_number(v, key);
+    else if (k == "pitch_rate") d.pitch_rate = get_bool(v, key);
+    else if (k == "pitch_rate_step") d.pitch_rate_step = get_number(v, key);
   }
 }
 

@@ -1,6 +1,8 @@
 // io/vtk.cpp - see io/vtk.hpp.
 #include "vlmfig/io/vtk.hpp"
 
+#include "vlmfig/pitch_rate.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -257,7 +259,8 @@ void VtkViews::write_frame(const Frame& f, bool final_frame) {
   const OperatingPoint& op = ops_[f.index];
   std::optional<GroundPlane> ground;
   if (op.height_over_span)
-    ground = make_ground_plane(*op.height_over_span * span_rc_, op.alpha_deg * kDegToRad, case_.model.exact_ground_image);
+    ground = make_ground_plane(*op.height_over_span * span_rc_, ground_inclination_rad(case_, op.alpha_deg * kDegToRad),
+                                case_.model.exact_ground_image);
   std::ostringstream c;
   c << "vlmfig point " << f.index << ": alpha_deg = " << n17(op.alpha_deg) << ", height_over_span = "
     << (op.height_over_span ? n17(*op.height_over_span) : std::string("free air")) << ", flap_deflections_deg = [";

@@ -102,6 +102,8 @@ nlohmann::json point_to_json(const PointResult& p) {
       d["dCL_ddelta_per_deg"] = p.derivatives->dCL_ddelta_per_deg;
       d["dCM_ddelta_per_deg"] = p.derivatives->dCM_ddelta_per_deg;
     }
+    if (p.derivatives->dCL_dqhat) d["dCL_dqhat"] = *p.derivatives->dCL_dqhat;
+    if (p.derivatives->dCM_dqhat) d["dCM_dqhat"] = *p.derivatives->dCM_dqhat;
     o["derivatives"] = d;
   }
   return o;
@@ -311,6 +313,8 @@ PointResult point_from_json(const nlohmann::json& j) {
       dv.dCL_ddelta_per_deg = dbls(d.at("dCL_ddelta_per_deg"), wd + ".dCL_ddelta_per_deg");
       dv.dCM_ddelta_per_deg = dbls(at(d, "dCM_ddelta_per_deg", wd), wd + ".dCM_ddelta_per_deg");
     }
+    if (d.contains("dCL_dqhat")) dv.dCL_dqhat = dbl(d, "dCL_dqhat", wd);
+    if (d.contains("dCM_dqhat")) dv.dCM_dqhat = dbl(d, "dCM_dqhat", wd);
     p.derivatives = dv;
   }
   return p;
@@ -372,15 +376,17 @@ std::string write_csv(const Result& r) {
         "wake_residual_deg,rcond,rcond_warn_below,index";
   // Derivative columns when the case asked for them ([derivatives]); empty
   // cells where a point has none.
-  bool d_alpha = false;
+  bool d_alpha = false, d_q = false;
   std::size_t d_flaps = 0;
   for (const PointResult& p : r.points)
     if (p.derivatives) {
       d_alpha = d_alpha || p.derivatives->dCL_dalpha_per_deg.has_value();
+      d_q = d_q || p.derivatives->dCL_dqhat.has_value();
       d_flaps = std::max(d_flaps, p.derivatives->dCL_ddelta_per_deg.size());
     }
   if (d_alpha) os << ",dCL_dalpha_per_deg,dCM_dalpha_per_deg";
   for (std::size_t f = 0; f < d_flaps; ++f) os << ",dCL_ddelta" << f << "_per_deg,dCM_ddelta" << f << "_per_deg";
+  if (d_q) os << ",dCL_dqhat,dCM_dqhat";
   const bool ll = r.method == Method::lifting_line;  // lifting-line columns at the end
   // Drag columns of the vortex lattice (the lifting line has its own).
   os << (ll ? ",CDi,CDi_trefftz,CD_profile,newton_iterations,newton_converged\n"
@@ -403,6 +409,9 @@ std::string write_csv(const Result& r) {
       os << "," << (has ? num(p.derivatives->dCL_ddelta_per_deg[f]) : "") << ","
          << (has ? num(p.derivatives->dCM_ddelta_per_deg[f]) : "");
     }
+    if (d_q)
+      os << "," << (p.derivatives ? opt(p.derivatives->dCL_dqhat) : "") << ","
+         << (p.derivatives ? opt(p.derivatives->dCM_dqhat) : "");
     if (ll && p.lifting_line) {
       const LiftingLineRecord& q = *p.lifting_line;
       os << "," << num(q.CDi) << "," << num(q.CDi_trefftz) << "," << num(q.CD_profile) << "," << q.iterations << ","
@@ -465,6 +474,12 @@ std::string write_table(const Result& r) {
       const LiftingLineRecord& q = *p.lifting_line;
       std::snprintf(buf, sizeof buf, "%8s CDi %.6f  CDi_trefftz %.6f  CD_profile %.6f  Newton %d%s\n", "", q.CDi,
                     q.CDi_trefftz, q.CD_profile, q.iterations, q.converged ? "" : " (not converged)");
+      os << buf;
+    }
+    if (p.derivatives && p.derivatives->dCL_dqhat && p.derivatives->dCM_dqhat) {
+      // [derivatives] pitch_rate: AVL's CLq, Cmq (per unit qhat = q c_ref / (2 V)).
+      std::snprintf(buf, sizeof buf, "%8s CLq %.6f  Cmq %.6f  (per unit qhat = q c_ref / (2 V))\n", "",
+                    *p.derivatives->dCL_dqhat, *p.derivatives->dCM_dqhat);
       os << buf;
     }
   }

@@ -180,6 +180,23 @@ class RunTest(unittest.TestCase):
         np.testing.assert_array_equal(r["arrays"]["flap_deflections_deg"][:, 0], case["flaps"][0]["deflection_deg"])
 
 
+class PitchRateTest(unittest.TestCase):
+    # Issue 28: the pitch-rate derivatives as arrays, equal to the list form.
+    def test_pitch_rate_arrays(self):
+        case = {"lattice": {"chordwise": 4, "spanwise": 4}, "wake": {"model": "flat"},
+                "flight": {"alpha_deg": [5.0, 10.0]}, "reference": {"moment_x": 0.5},
+                "derivatives": {"pitch_rate": True}}
+        r = vlmfig.run(case)
+        a = r["arrays"]
+        for k in ("dCL_dqhat", "dCM_dqhat"):
+            self.assertEqual(a[k].shape, (2,))
+            for i, p in enumerate(r["points"]):
+                self.assertEqual(a[k][i], p["derivatives"][k], k)
+        self.assertTrue((a["dCL_dqhat"] > 0).all())  # AVL's sign: a nose-up rate lifts
+        self.assertNotIn("dCL_dqhat", vlmfig.run({"flight": {"alpha_deg": 5.0}, "wake": {"model": "flat"},
+                                                  "lattice": {"chordwise": 4, "spanwise": 4}})["arrays"])
+
+
 class ErrorTest(unittest.TestCase):
     def assert_case_error(self, case, key, fragment=None):
         with self.assertRaises(ValueError) as cm:
@@ -195,6 +212,11 @@ class ErrorTest(unittest.TestCase):
         self.assert_case_error({"lattice": {"chordwise": 0}}, "lattice.chordwise")
         self.assert_case_error({"flight": {"alpha_deg": [10.0, 95.0]}}, "flight.alpha_deg[1]")
         self.assert_case_error({"lattice": {"chordwise": "five"}}, "lattice.chordwise", "integer")
+        # Issue 28: the 1990 program has no pitch rate and no flight path.
+        self.assert_case_error({"model": {"variant": "legacy"}, "flight": {"alpha_deg": 10.0},
+                                "derivatives": {"pitch_rate": True}}, "derivatives.pitch_rate", "legacy")
+        self.assert_case_error({"model": {"variant": "legacy"}, "flight": {"alpha_deg": 10.0, "flight_path_deg": -3.0}},
+                               "flight.flight_path_deg", "legacy")
 
     def test_self_referential_and_deep_values_are_refused(self):
         # Issue 26: these crashed the interpreter (C stack overflow).

@@ -638,7 +638,8 @@ Result analyze(const Case& c, const AnalysisHooks& hooks) {
     pr.loads = s.loads;
     pr.wake = s.wake_record;
     pr.rcond = s.rcond;
-    if (c.derivatives.alpha || c.derivatives.flaps || c.derivatives.pitch_rate) pr.derivatives = point_derivatives(c, op, cache);
+    if (c.derivatives.alpha || c.derivatives.flaps || c.derivatives.pitch_rate)
+      pr.derivatives = point_derivatives(c, op, cache);
     if (hooks.on_point) hooks.on_point(pr);
     r.points.push_back(std::move(pr));
   }

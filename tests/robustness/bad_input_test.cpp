@@ -161,6 +161,17 @@ std::vector<BadInput> table() {
       {"flight.height_over_span[0] = 0", "must be a number > 0 or \"free\""});
   add("h/b a word other than \"free\"", "[flight]\nheight_over_span = [0.1, \"ground\"]\n",
       {"flight.height_over_span[1] = \"ground\"", "must be a number or \"free\" (free air)"});
+  // Issue 28: the pitch rate and the flight path (reference variant only).
+  add("pitch rate, legacy variant", "[model]\nvariant = \"legacy\"\n[flight]\nalpha_deg = 10.0\n[derivatives]\npitch_rate = true\n",
+      {"derivatives.pitch_rate = true", "the legacy variant (the 1990 program) has no pitch rate"});
+  add("pitch-rate step 0", "[derivatives]\npitch_rate = true\npitch_rate_step = 0.0\n",
+      {"derivatives.pitch_rate_step = 0", "must be within (0, 0.1]"});
+  add("flight path, legacy variant", "[model]\nvariant = \"legacy\"\n[flight]\nalpha_deg = 10.0\nflight_path_deg = -3.0\n",
+      {"flight.flight_path_deg = -3", "must be 0 in the legacy variant"});
+  add("flight path 95 deg", "[flight]\nflight_path_deg = 95.0\n", {"flight.flight_path_deg = 95", "|gamma| < 90"});
+  add("pitch attitude alpha + gamma < 0 in ground effect",
+      "[flight]\nalpha_deg = 2.0\nheight_over_span = 0.5\nflight_path_deg = -5.0\n",
+      {"flight.alpha_deg[0] = 2", "plus flight.flight_path_deg = -5", "must be >= 0 in ground effect"});
   add("wing touches the ground (TE flap down)",
       "[wake]\nmodel = \"flat\"\n[flight]\nalpha_deg = 4.0\nheight_over_span = 0.02\n" +
           flap("[[0.7, 0.0], [0.7, 0.25]]", "30.0"),

@@ -67,8 +67,10 @@ Derivatives derivatives_of(Case c) {
 // Both solves factor matrices of the same lattice, wake and images (the
 // pipeline's and the test's assembly are the same code) and the right-hand
 // sides agree to the last bit but for the order of two products, so the
-// circulations agree to the LU's round-off: N eps cond ~ 1e-12 of the
-// largest circulation on this 8 x 8 lattice (rcond ~ 1e-3). A wrong sign
+// circulations agree to the LU's round-off, N eps cond: 1e-10 of the
+// largest circulation leaves a condition number up to ~1e3 on this 64-panel
+// lattice (the equilibrated matrix's is far below; measured: 0, the same
+// bits, since both right-hand sides round alike). A wrong sign
 // or factor of q (2 qhat / c_ref) or a rotation about the wrong point is an
 // O(1) difference.
 TEST(PitchRate, RotationEqualsTheEquivalentParabolicCamber) {
@@ -103,7 +105,10 @@ TEST(PitchRate, RotationEqualsTheEquivalentParabolicCamber) {
     ASSERT_TRUE(solver.solve(b, gamma).ok);
     const double scale = gamma.cwiseAbs().maxCoeff();
     ASSERT_GT(scale, 0.0);
-    EXPECT_LT((rot.gamma - gamma).cwiseAbs().maxCoeff(), kRel * scale) << (h ? "ground effect" : "free air");
+    const double diff = (rot.gamma - gamma).cwiseAbs().maxCoeff();
+    std::printf("camber equivalence, %s: max |Gamma_rotation - Gamma_camber| = %.3g of max |Gamma|\n",
+                h ? "h/b 0.3" : "free air", diff / scale);
+    EXPECT_LT(diff, kRel * scale) << (h ? "ground effect" : "free air");
   }
 }
 

@@ -40,12 +40,14 @@ using namespace vlmfig;
 namespace {
 constexpr double kPi = std::numbers::pi;
 
-// A pointed delta of leading-edge sweep `sweep` (from the y axis), flat wake
-// unless `wake` says otherwise, moment reference x_ref (root chords).
+// A pointed delta of leading-edge sweep `sweep` (from the y axis), a uniform
+// nc x ns lattice (every lattice key given: no variant default applies),
+// flat wake unless `wake` says otherwise, moment reference x_ref (root
+// chords).
 Case delta(double sweep, int nc, int ns, double x_ref, const std::string& wake = "flat") {
   Case c = io::parse_case("[planform]\nleading_edge_sweep_deg = " + std::to_string(sweep) +
                           "\n[lattice]\nchordwise = " + std::to_string(nc) + "\nspanwise = " + std::to_string(ns) +
-                          "\n[wake]\nmodel = \"" + wake + "\"\n[flight]\nalpha_deg = [0.0]\n[reference]\nmoment_x = " +
+                          "\nspacing = \"uniform\"\n[wake]\nmodel = \"" + wake + "\"\n[flight]\nalpha_deg = [0.0]\n[reference]\nmoment_x = " +
                           std::to_string(x_ref) + "\n");
   return c;
 }

@@ -2,6 +2,7 @@
 #include "vlmfig/case.hpp"
 
 #include "vlmfig/lifting_line.hpp"
+#include "vlmfig/pitch_rate.hpp"
 #include "vlmfig/planform.hpp"
 #include "vlmfig/surface.hpp"
 
@@ -433,11 +434,16 @@ std::vector<ValidationIssue> validate(const Case& c) {
           "must be nonzero in the legacy variant (the 1990 Kp, Kv divide by sin alpha; the reference variant takes 0)");
     else if (std::any_of(c.flight.height_over_span.begin(), c.flight.height_over_span.end(),
                          [](double h) { return std::isfinite(h); }) &&
-             !(a > 0.0) && !ground_zero_ok)
+             !(a + c.flight.flight_path_deg > 0.0) && !ground_zero_ok)
       bad(idx("flight.alpha_deg", i), num(a),
-          "must be > 0 in ground effect with this [model] (the 1990 ground image divides h by sin alpha; the "
-          "reference variant's exact image takes alpha <= 0 while the wing stays above the ground)");
+          std::string(c.flight.flight_path_deg != 0.0
+                          ? "plus flight.flight_path_deg = " + num(c.flight.flight_path_deg) +
+                                " (the pitch attitude to the ground) "
+                          : "") +
+              "must be > 0 in ground effect with this [model] (the 1990 ground image divides h by sin alpha; the "
+              "reference variant's exact image takes attitudes <= 0 while the wing stays above the ground)");
   }
+  validate_motion(c, bad);
   for (std::size_t i = 0; i < c.flight.height_over_span.size(); ++i) {
     const double h = c.flight.height_over_span[i];
     if (std::isnan(h) || !(h > 0.0))
@@ -530,14 +536,21 @@ std::vector<ValidationIssue> validate(const Case& c) {
       span = 0.0;  // refused by the analysis with its own message
     }
     for (std::size_t i = 0; span > 0.0 && i < c.flight.alpha_deg.size(); ++i) {
-      const double drop = -std::sin(c.flight.alpha_deg[i] * 3.14159265358979323846 / 180.0) * p.root_chord;
+      // The pitch attitude to the ground: alpha plus the flight path angle
+      // (the ground is inclined at alpha + gamma to the body, issue 28).
+      const double attitude = c.flight.alpha_deg[i] + c.flight.flight_path_deg;
+      const double drop = -std::sin(attitude * 3.14159265358979323846 / 180.0) * p.root_chord;
       if (!(drop > 0.0)) continue;
       for (std::size_t j = 0; j < c.flight.height_over_span.size(); ++j) {
         const double hb = c.flight.height_over_span[j];
         if (!std::isfinite(hb) || hb * span > drop) continue;
         std::ostringstream m;
         m.precision(6);
-        m << "at alpha = " << c.flight.alpha_deg[i] << " deg the apex is c0 sin|alpha| = " << drop
+        m << "at alpha = " << c.flight.alpha_deg[i] << " deg"
+          << (c.flight.flight_path_deg != 0.0 ? " (pitch attitude to the ground alpha + flight_path_deg = " +
+                                                   num(attitude) + " deg)"
+                                             : std::string())
+          << " the apex is c0 sin|attitude| = " << drop
           << " below the root trailing edge, whose height is h/b * b = " << hb * span
           << ": the apex would be at or below the ground; the least h/b at this alpha is " << drop / span;
         bad(idx("flight.height_over_span", j), num(hb), m.str());

@@ -550,7 +550,8 @@ std::vector<ValidationIssue> validate(const Case& c) {
           << (c.flight.flight_path_deg != 0.0 ? " (pitch attitude to the ground alpha + flight_path_deg = " +
                                                    num(attitude) + " deg)"
                                              : std::string())
-          << " the apex is c0 sin|attitude| = " << drop
+          << " the apex is c0 sin|alpha" << (c.flight.flight_path_deg != 0.0 ? " + flight_path_deg" : "")
+          << "| = " << drop
           << " below the root trailing edge, whose height is h/b * b = " << hb * span
           << ": the apex would be at or below the ground; the least h/b at this alpha is " << drop / span;
         bad(idx("flight.height_over_span", j), num(hb), m.str());

@@ -179,9 +179,10 @@ std::vector<BadInput> table() {
   add("flight path, legacy variant", "[model]\nvariant = \"legacy\"\n[flight]\nalpha_deg = 10.0\nflight_path_deg = -3.0\n",
       {"flight.flight_path_deg = -3", "must be 0 in the legacy variant"});
   add("flight path 95 deg", "[flight]\nflight_path_deg = 95.0\n", {"flight.flight_path_deg = 95", "|gamma| < 90"});
-  add("pitch attitude alpha + gamma < 0 in ground effect",
-      "[flight]\nalpha_deg = 2.0\nheight_over_span = 0.5\nflight_path_deg = -5.0\n",
-      {"flight.alpha_deg[0] = 2", "plus flight.flight_path_deg = -5", "must be >= 0 in ground effect"});
+  add("pitch attitude alpha + gamma puts the apex below the ground",
+      "[flight]\nalpha_deg = 2.0\nheight_over_span = 0.05\nflight_path_deg = -14.0\n",
+      {"flight.height_over_span[0] = 0.05", "alpha + flight_path_deg = -12 deg",
+       "the apex would be at or below the ground"});
   add("wing touches the ground (TE flap down)",
       "[wake]\nmodel = \"flat\"\n[flight]\nalpha_deg = 4.0\nheight_over_span = 0.02\n" +
           flap("[[0.7, 0.0], [0.7, 0.25]]", "30.0"),

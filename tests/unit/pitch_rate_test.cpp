@@ -272,9 +272,14 @@ TEST(PitchRate, RefusedWhereItDoesNotExist) {
   bad.flight.flight_path_deg = std::nan("");
   EXPECT_TRUE(has(bad, "flight.flight_path_deg"));
   bad = c;
+  // A negative pitch attitude alpha + gamma is taken while the wing stays
+  // above the ground (the reference's exact image); -2 deg at h/b 0.03
+  // puts the apex c0 sin 2 deg = 0.035 below the root TE, 0.022 above it.
   bad.flight.height_over_span = {0.3};
-  bad.flight.flight_path_deg = -12.0;  // pitch attitude alpha + gamma = -2 deg in ground effect
-  EXPECT_TRUE(has(bad, "flight.alpha_deg[0]"));
+  bad.flight.flight_path_deg = -12.0;
+  EXPECT_FALSE(has(bad, "flight.alpha_deg[0]"));
+  bad.flight.height_over_span = {0.03};
+  EXPECT_TRUE(has(bad, "flight.height_over_span[0]"));
 }
 
 // JSON (and back), CSV and the table carry the two derivatives.

@@ -17,6 +17,7 @@
 #include "case_command.hpp"
 #include "output.hpp"
 #include "vlmfig/converge.hpp"
+#include "vlmfig/io/sweep.hpp"
 #include "vlmfig/io/toml_reader.hpp"
 #include "vlmfig/plot/study_plots.hpp"
 
@@ -97,8 +98,18 @@ std::pair<CLI::App*, Runner> add_converge(CLI::App& app, const Context&) {
               out.refuse_input(o->case_file);
               std::unique_ptr<Output> svg;
               if (!o->svg.empty()) svg = std::make_unique<Output>(o->svg);
-              if (!o->common.quiet)
+              if (!o->common.quiet) {
                 for (const auto& w : method_warnings(c)) std::cerr << "vlmfig converge: warning: " << w << "\n";
+                // A hinge cutting panels mid-chord on any of the lattices (the
+                // listing's per-point flap scheme): the increments jump.
+                for (const auto& l : lattices) {
+                  vlmfig::Case at = c;
+                  at.lattice.chordwise = l.chordwise;
+                  at.lattice.spanwise = l.spanwise;
+                  for (const auto& w : vlmfig::io::hinge_cut_warnings(at))
+                    std::cerr << "vlmfig converge: warning: " << w << "\n";
+                }
+              }
               vlmfig::ConvergeProgress progress;
               if (o->common.show_progress()) progress = ConvergeReporter(lattices);
               const vlmfig::ConvergenceStudy s = vlmfig::converge(c, lattices, progress);

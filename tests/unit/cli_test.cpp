@@ -8,6 +8,8 @@
 #include <unistd.h>
 
 #include <iterator>
+#include <sstream>
+#include <string>
 
 #include "test_util.hpp"
 #include "../support/scratch.hpp"
@@ -134,6 +136,37 @@ TEST(Cli, LatticeDefaultFollowsTheVariantAndIsReported) {
   EXPECT_NE(z.err.find("lattice.chordwise"), std::string::npos) << z.err;
   EXPECT_NE(z.err.find(">= 1"), std::string::npos) << z.err;
   for (const auto& f : {bare, spelled, coarse, zero}) std::filesystem::remove(f);
+}
+
+// Issue 29 item 5: the listing's per-point flap scheme (legacy) warns when
+// a hinge cuts panels mid-chord; a hinge on the panel edges (x = 0.8 on 5
+// uniform panels of a rectangle) and the reference's fitted lattice do not.
+TEST(Cli, HingeCuttingPanelsMidChordWarnsOnTheListingsLattice) {
+  auto rect = [](double xh) {
+    std::ostringstream s;
+    s << "[planform]\nshape = \"trapezoid\"\nspan = 4.0\ntip_chord = 1.0\n[lattice]\nchordwise = 5\nspanwise = 4\n"
+      << "spacing = \"uniform\"\n[wake]\nmodel = \"flat\"\n[flight]\nalpha_deg = 5.0\n[[flaps]]\nedge = \"trailing\"\n"
+      << "hinge = [[" << xh << ", 0.0], [" << xh << ", 2.0]]\ndeflection_deg = 5.0\n";
+    return s.str();
+  };
+  const auto on_edge = temp_file("hinge_on_edge.toml", rect(0.8));
+  const auto mid = temp_file("hinge_mid_panel.toml", rect(0.7));
+  const std::string cut = "its hinge cuts 4 of the 4 strips it spans mid-panel on the 5 x 4 lattice";
+  const CliRun a = run_cli("run " + on_edge.string() + " --variant legacy --format csv");
+  ASSERT_EQ(a.status, 0) << a.err;
+  EXPECT_EQ(a.err.find("hinge cuts"), std::string::npos) << a.err;
+  const CliRun b = run_cli("run " + mid.string() + " --variant legacy --format csv");
+  ASSERT_EQ(b.status, 0) << b.err;
+  EXPECT_NE(b.err.find("flaps[0]: " + cut), std::string::npos) << b.err;
+  const CliRun r = run_cli("run " + mid.string() + " --variant reference --format csv");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err.find("hinge cuts"), std::string::npos) << r.err;  // built around the flap
+  // converge names it for each lattice that cuts the hinge (10 panels: 0.7 is an edge).
+  const CliRun c = run_cli("converge " + mid.string() + " --variant legacy --lattices 5x4,10x8 --format json");
+  ASSERT_EQ(c.status, 0) << c.err;
+  EXPECT_NE(c.err.find(cut), std::string::npos) << c.err;
+  EXPECT_EQ(c.err.find("on the 10 x 8 lattice"), std::string::npos) << c.err;
+  for (const auto& f : {on_edge, mid}) std::filesystem::remove(f);
 }
 
 TEST(Cli, UnwritableOutputIsRefusedBeforeComputing) {

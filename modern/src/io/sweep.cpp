@@ -2,6 +2,8 @@
 #include "vlmfig/io/sweep.hpp"
 
 #include "vlmfig/io/files.hpp"
+#include "vlmfig/lattice.hpp"
+#include "vlmfig/planform.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -365,6 +367,55 @@ std::vector<std::string> point_warnings(const PointResult& p, const WakeOptions&
   return w;
 }
 
+std::vector<std::string> hinge_cut_warnings(const Case& c) {
+  std::vector<std::string> w;
+  // The listing's per-point flap scheme (Model::flaps_in_lattice false,
+  // QUIRKS.md Q27) deflects a panel by where its points fall: a hinge that
+  // cuts panels mid-chord moves the increment as the lattice moves across it.
+  // Counted on the undeflected lattice (build_lattice): strip i's panel k
+  // spans chord fractions [v - (c - v)/2, v + 3 (c - v)/2] from its vortex
+  // (v, quarter panel) and control point (c, three-quarter panel).
+  if (c.method == Method::vortex_lattice && !c.model.flaps_in_lattice && !c.flaps.empty()) {
+    try {
+      const PlanformGeometry g = make_planform(c.planform, c.model);
+      const LatticeOptions opt = effective_lattice(c);
+      const Lattice lat = build_lattice(g, opt);
+      const std::vector<FlapInput> fl = flap_inputs(c, {});
+      for (std::size_t f = 0; f < fl.size(); ++f) {
+        int covered = 0, cut = 0;
+        for (int i = 0; i < lat.nspan; ++i) {
+          const double y = lat.strip_y[static_cast<std::size_t>(i)];
+          const double chord = lat.strip_chord[static_cast<std::size_t>(i)];
+          if (!(y > fl[f].y1 && y < fl[f].y2) || !(chord > 0.0)) continue;
+          ++covered;
+          const double xh = fl[f].x1 + (y - fl[f].y1) * (fl[f].x2 - fl[f].x1) / (fl[f].y2 - fl[f].y1);
+          const double fh = (xh - g.x_leading_edge(y)) / chord;
+          const auto v = lat.vortex_fractions(i), cp = lat.control_fractions(i);
+          for (int k = 0; k < lat.nchord; ++k) {
+            const double d = 2.0 * (cp[static_cast<std::size_t>(k)] - v[static_cast<std::size_t>(k)]);
+            const double a = v[static_cast<std::size_t>(k)] - 0.25 * d;
+            // 1e-9 of the chord: the fractions' round-off is ~1e-15.
+            if (fh > a + 1e-9 && fh < a + d - 1e-9) ++cut;
+          }
+        }
+        if (cut > 0) {
+          std::ostringstream os;
+          os << "flaps[" << f << "]: its hinge cuts " << cut << " of the " << covered << " strips it spans mid-panel on "
+             << "the " << opt.chordwise << " x " << opt.spanwise << " lattice; with the listing's per-point flap "
+             << "scheme (model.flaps_in_lattice = false, legacy_fortran/QUIRKS.md Q27) such a panel is deflected by "
+             << "where its points fall, so the flap increments jump as the lattice moves across the hinge; the "
+             << "reference variant builds the lattice around the flap";
+          w.push_back(os.str());
+        }
+      }
+    } catch (const std::exception&) {
+      // A planform the lattice cannot be built on is refused by the
+      // analysis with its own message.
+    }
+  }
+  return w;
+}
+
 std::vector<std::string> case_warnings(const Case& c) {
   std::vector<std::string> w;
   // Angles are degrees. A case whose every nonzero angle (alpha and flap
@@ -411,6 +462,7 @@ std::vector<std::string> case_warnings(const Case& c) {
       w.push_back(os.str());
     }
   }
+  for (auto& h : hinge_cut_warnings(c)) w.push_back(std::move(h));
   return w;
 }
 

@@ -119,6 +119,11 @@ std::vector<std::string> point_warnings(const PointResult& p, const WakeOptions&
 
 // Warnings about the case as a whole, before any point is computed: every
 // nonzero angle below 1 deg (radians given for degrees?).
+// Flaps whose hinge cuts panels mid-chord on the listing's lattice (only
+// with model.flaps_in_lattice = false, the legacy variant): the increments
+// then jump under refinement (QUIRKS.md Q27). Part of case_warnings; also
+// printed by `vlmfig converge` for each of its lattices.
+std::vector<std::string> hinge_cut_warnings(const Case& c);
 std::vector<std::string> case_warnings(const Case& c);
 
 // "12/40 points (30%), 2.5 points/s, 0:00:11 left" (no rate before the
